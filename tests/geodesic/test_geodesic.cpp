@@ -237,8 +237,11 @@ TEST (MuHistogram, NormalisedAndWeighted)
   weights << 1, 1, 1, 5;
   const Eigen::VectorXd h = muHistogram (values, weights, 4);
   EXPECT_DOUBLE_EQ (h.sum (), 1.0);
-  EXPECT_DOUBLE_EQ (h[0], 1.0 / 8.0);
-  EXPECT_DOUBLE_EQ (h[3], 5.0 / 8.0);
+  // Linear binning between bin centres 0.125, 0.375, 0.625, 0.875 (clamped at the ends).
+  EXPECT_NEAR (h[0], (1.0 + 0.46) / 8.0, 1e-12);
+  EXPECT_NEAR (h[1], 0.54 / 8.0, 1e-12);
+  EXPECT_NEAR (h[2], 0.54 / 8.0, 1e-12);
+  EXPECT_NEAR (h[3], (0.46 + 5.0) / 8.0, 1e-12);
   EXPECT_THROW (muHistogram (values, weights, 0), KinematicsException);
 }
 

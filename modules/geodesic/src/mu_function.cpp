@@ -132,11 +132,18 @@ muHistogram (const Eigen::VectorXd& normalized_mu, const Eigen::VectorXd& weight
   if (weights.size () != 0 && weights.size () != normalized_mu.size ())
     throw KinematicsException ("mu histogram: " + std::to_string (weights.size ()) + " weights for " +
                                std::to_string (normalized_mu.size ()) + " values");
+  // Linear binning: a value splits its weight between the two nearest bin centres, so that a
+  // value moving a little moves the histogram a little (hard bins jump), which keeps the
+  // frame-to-frame correlation of Eq. (2) from flickering on noise.
   Eigen::VectorXd histogram = Eigen::VectorXd::Zero (bins);
   for (Eigen::Index v = 0; v < normalized_mu.size (); ++v)
   {
-    const int bin = std::clamp (static_cast<int> (normalized_mu[v] * bins), 0, bins - 1);
-    histogram[bin] += weights.size () ? weights[v] : 1.0;
+    const double weight = weights.size () ? weights[v] : 1.0;
+    const double position = std::clamp (normalized_mu[v], 0.0, 1.0) * bins - 0.5;
+    const int lower = static_cast<int> (std::floor (position));
+    const double upper_share = position - lower;
+    histogram[std::clamp (lower, 0, bins - 1)] += weight * (1.0 - upper_share);
+    histogram[std::clamp (lower + 1, 0, bins - 1)] += weight * upper_share;
   }
   const double total = histogram.sum ();
   if (total > 0.0)

@@ -126,7 +126,8 @@ Eigen::VectorXd
 normalizeMu (const TriangleMesh& mesh, const Eigen::VectorXd& mu);
 
 /** \brief Histogram of normalised mu over [0, 1] in \a bins equal bins, each vertex counted
-  * with its weight (\a weights empty: 1 each), normalised to sum 1.
+  * with its weight (\a weights empty: 1 each) and shared linearly between the two nearest bin
+  * centres, normalised to sum 1.
   * \throws KinematicsException when \a bins < 1 or the sizes disagree.
   */
 Eigen::VectorXd
