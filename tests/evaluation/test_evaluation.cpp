@@ -26,7 +26,8 @@ constexpr int kFrames = 21;
 
 /** A skeleton of \a parents with \a positions; bones follow the parents, lengths from frame 0. */
 Skeleton
-makeSkeleton (const std::vector<int>& parents, std::vector<std::vector<Skeleton::Position>> positions)
+makeSkeleton (const std::vector<int>& parents,
+              std::vector<std::vector<Skeleton::Position>> positions)
 {
   Skeleton skeleton;
   skeleton.source = "test";
@@ -77,8 +78,8 @@ struct Body
       {
         const int p = parents[j];
         heading[j] = heading[p] + (bend_base[j] + bend_range[j] * t) * kPi / 180.0;
-        positions[f][j] = *positions[f][p] +
-                          lengths[j] * Eigen::Vector3d (std::cos (heading[j]), std::sin (heading[j]), 0.0);
+        const Eigen::Vector3d direction (std::cos (heading[j]), std::sin (heading[j]), 0.0);
+        positions[f][j] = *positions[f][p] + lengths[j] * direction;
       }
     }
     return makeSkeleton (parents, std::move (positions));
@@ -423,7 +424,8 @@ TEST (Evaluation, TheOptimalAssignmentBeatsNearestNeighbours)
   // e1-g2 + e2-g1 = 2.5 + 2.5 keeps both.
   const double scale = 100.0;
   auto at = [] (double x, double y) { return Skeleton::Position (Eigen::Vector3d (x, y, 0.0)); };
-  Skeleton truth = makeSkeleton ({-1, 0, 1, 2}, {{at (0, 10), at (0, 0), at (3.5, 0), at (3.5, 10)}});
+  Skeleton truth =
+      makeSkeleton ({-1, 0, 1, 2}, {{at (0, 10), at (0, 0), at (3.5, 0), at (3.5, 10)}});
   truth.articulated = {false, true, true, false};
   const Skeleton estimate =
       makeSkeleton ({-1, 0, 1, 2}, {{at (1, -10), at (1, 0), at (-2.5, 0), at (-2.5, -10)}});
