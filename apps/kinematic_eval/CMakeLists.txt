@@ -9,4 +9,5 @@ if(CMAKE_CURRENT_BINARY_DIR STREQUAL "${CMAKE_BINARY_DIR}/apps/kinematic_eval")
 endif()
 
 pcl_kinematics_add_app(kinematic_eval SOURCES main.cpp
-  LIBS pcl_kinematics::evaluation pcl_kinematics::io nlohmann_json::nlohmann_json)
+  LIBS pcl_kinematics::evaluation pcl_kinematics::io pcl_kinematics_app_support
+       nlohmann_json::nlohmann_json)

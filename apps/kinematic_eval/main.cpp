@@ -7,6 +7,8 @@
 #include <pcl/kinematics/io/sequence_io.h>
 #include <pcl/kinematics/io/skeleton_io.h>
 
+#include <app_main.h>
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -218,26 +220,6 @@ main (int argc, char** argv)
                   "the input sequence (directory, glob or file) whose first frame gives s");
   app.add_flag ("--json", options.json,
                 "print one JSON object with the seven figures of EVALUATION.md");
-  try
-  {
-    app.parse (argc, argv);
-  }
-  catch (const CLI::Success& help)
-  {
-    return app.exit (help);
-  }
-  catch (const CLI::ParseError& error)
-  {
-    std::cerr << "kinematic_eval: error: " << error.what () << " (see --help)\n";
-    return 2;
-  }
-  try
-  {
-    return run (options);
-  }
-  catch (const std::exception& error)
-  {
-    std::cerr << "kinematic_eval: error: " << error.what () << "\n";
-    return 2;
-  }
+  // Bad options or input: one line on stderr and exit code 2 (app_support).
+  return pcl::kinematics::apps::runApp (app, argc, argv, [&options] { return run (options); });
 }
