@@ -12,6 +12,7 @@ PACKAGES=(
   libeigen3-dev libpcl-dev libvtk9-dev libflann-dev libceres-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libcgal-dev
   python3
 )
 

@@ -63,9 +63,9 @@ GeodesicDistance::setInputMesh (const TriangleMesh& mesh)
   mesh_ = mesh;
   const MeshTopology& topology = mesh_.topology ();
   const auto& neighbor_edges = topology.neighborEdges ();
-  neighbor_lengths_.resize (neighbor_edges.size ());
+  arcs_.resize (neighbor_edges.size ());
   for (std::size_t i = 0; i < neighbor_edges.size (); ++i)
-    neighbor_lengths_[i] = mesh_.edgeLengths ()[neighbor_edges[i]];
+    arcs_[i] = {topology.neighbors ()[i], mesh_.edgeLengths ()[neighbor_edges[i]]};
   buildFaceIncidence ();
   frozen_.assign (mesh_.vertexCount (), 0);
 }
@@ -172,12 +172,11 @@ void
 GeodesicDistance::relaxEdges (int v, Eigen::VectorXd& distances)
 {
   const auto& offsets = mesh_.topology ().neighborOffsets ();
-  const auto& neighbors = mesh_.topology ().neighbors ();
   const double dv = distances[v];
   for (int i = offsets[v]; i < offsets[v + 1]; ++i)
   {
-    const int w = neighbors[i];
-    const double candidate = dv + neighbor_lengths_[i];
+    const int w = arcs_[i].to;
+    const double candidate = dv + arcs_[i].length;
     if (!frozen_[w] && candidate < distances[w])
     {
       distances[w] = candidate;

@@ -97,8 +97,13 @@ private:
 
   TriangleMesh mesh_;
   GeodesicMethod method_ = GeodesicMethod::FastMarching;
-  /** Per CSR neighbour entry: its edge length (cache-friendly copy of edgeLengths()). */
-  std::vector<double> neighbor_lengths_;
+  /** The CSR adjacency with each edge's length beside its end vertex, for cache locality. */
+  struct Arc
+  {
+    int to;
+    double length;
+  };
+  std::vector<Arc> arcs_;
   /** Faces around each vertex, CSR: face_offsets_[v] .. face_offsets_[v+1] into incident_faces_. */
   std::vector<int> face_offsets_;
   std::vector<int> incident_faces_;

@@ -1,0 +1,153 @@
+#pragma once
+
+#include <pcl/kinematics/common/interval.h>
+#include <pcl/kinematics/common/mesh_sequence.h>
+#include <pcl/kinematics/common/progress.h>
+#include <pcl/kinematics/geodesic/mu_function.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace pcl {
+namespace kinematics {
+
+/** \brief Step I (paper section 4): cuts a mesh sequence into intervals of unchanged global
+  * surface topology.
+  *
+  * For every frame it evaluates mu (Eq. 1) and its normalised histogram, correlates the
+  * histograms of consecutive frames (Eq. 2), and cuts where the correlation drops sharply.
+  *
+  * The cut rule. Let d(t) = 1 - C(H(t), H(t+1)). Local deformation keeps d small and smooth;
+  * a topology change makes one isolated spike. A new interval starts at t+1 when
+  *  - d(t) > getMinimumDrop () (an absolute floor: tiny drops are never topology), and
+  *  - d(t) > getDropRatio () x the median of d over getBaselineWindow () frames on each side
+  *    (the spike stands out of the sequence's own motion and noise level), and
+  *  - d(t) is the largest d within that window among the candidates (one cut per spike).
+  * doc/topology.md shows the correlation series this was chosen on.
+  *
+  * \code
+  * pcl::kinematics::TopologySegmenter segmenter;
+  * segmenter.setInputSequence (sequence);
+  * std::vector<pcl::kinematics::Interval> intervals;
+  * segmenter.segment (intervals);
+  * \endcode
+  */
+class TopologySegmenter
+{
+public:
+  using Ptr = std::shared_ptr<TopologySegmenter>;
+  using ConstPtr = std::shared_ptr<const TopologySegmenter>;
+
+  /** \brief Sets the sequence to segment. */
+  void
+  setInputSequence (const MeshSequence::ConstPtr& sequence) { sequence_ = sequence; }
+
+  /** \brief The sequence to segment. */
+  const MeshSequence::ConstPtr&
+  getInputSequence () const { return sequence_; }
+
+  /** \brief Number of mu histogram bins (default 100, as in the paper). */
+  void
+  setHistogramBins (int bins) { bins_ = bins; }
+
+  /** \brief Number of mu histogram bins. */
+  int
+  getHistogramBins () const { return bins_; }
+
+  /** \brief Settings of the mu evaluation (method, samples, geodesic method, weighting);
+    * the mesh set on it is ignored. Default: MuFunction's defaults (sampled, 64 bases).
+    */
+  void
+  setMuFunction (const MuFunction& mu_function) { mu_function_ = mu_function; }
+
+  /** \brief Settings of the mu evaluation. */
+  const MuFunction&
+  getMuFunction () const { return mu_function_; }
+
+  /** \brief Smallest 1 - C that can be a cut (default 0.1). */
+  void
+  setMinimumDrop (double drop) { minimum_drop_ = drop; }
+
+  /** \brief Smallest 1 - C that can be a cut. */
+  double
+  getMinimumDrop () const { return minimum_drop_; }
+
+  /** \brief How many times the local median drop a cut must exceed (default 5). */
+  void
+  setDropRatio (double ratio) { drop_ratio_ = ratio; }
+
+  /** \brief How many times the local median drop a cut must exceed. */
+  double
+  getDropRatio () const { return drop_ratio_; }
+
+  /** \brief Frames on each side of a drop that form its baseline (default 10). */
+  void
+  setBaselineWindow (int frames) { baseline_window_ = frames; }
+
+  /** \brief Frames on each side of a drop that form its baseline. */
+  int
+  getBaselineWindow () const { return baseline_window_; }
+
+  /** \brief Worker threads over frames (default 0: all hardware threads). */
+  void
+  setThreads (int threads) { threads_ = threads; }
+
+  /** \brief Worker threads over frames. */
+  int
+  getThreads () const { return threads_; }
+
+  /** \brief Receives one report per frame (stage "topology"). */
+  void
+  setProgressCallback (const ProgressCallback& callback) { progress_ = callback; }
+
+  /** \brief Computes mu, histograms and correlations, and cuts the sequence.
+    * \param[out] intervals inclusive frame ranges covering the whole sequence in order
+    * \throws KinematicsException for an empty sequence, an empty frame (naming it) or
+    *         invalid settings.
+    */
+  void
+  segment (std::vector<Interval>& intervals);
+
+  /** \brief C(H(t), H(t+1)) for t = 0 .. F-2, after segment(). */
+  const std::vector<double>&
+  getCorrelations () const { return correlations_; }
+
+  /** \brief The normalised mu histogram of every frame, after segment(). */
+  const std::vector<Eigen::VectorXd>&
+  getHistograms () const { return histograms_; }
+
+  /** \brief mu (Eq. 1, not normalised) of every frame, after segment(); Step II reuses it. */
+  const std::vector<Eigen::VectorXd>&
+  getMu () const { return mu_; }
+
+  /** \brief Frames at which segment() started a new interval (all but the first interval). */
+  std::vector<int>
+  getCutFrames () const;
+
+private:
+  void
+  validateSettings () const;
+  void
+  computeFrameHistograms ();
+  std::vector<int>
+  findCuts () const;
+
+  MeshSequence::ConstPtr sequence_;
+  int bins_ = 100;
+  MuFunction mu_function_;
+  double minimum_drop_ = 0.1;
+  double drop_ratio_ = 5.0;
+  int baseline_window_ = 10;
+  int threads_ = 0;
+  ProgressCallback progress_;
+
+  std::vector<double> correlations_;
+  std::vector<Eigen::VectorXd> histograms_;
+  std::vector<Eigen::VectorXd> mu_;
+  std::vector<Interval> intervals_;
+};
+
+}  // namespace kinematics
+}  // namespace pcl

@@ -1,0 +1,162 @@
+#include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/topology/histogram_correlation.h>
+#include <pcl/kinematics/topology/topology_segmenter.h>
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace pcl {
+namespace kinematics {
+namespace {
+
+/** Two spikes closer than this are one topology change seen over two frame pairs. */
+constexpr int kSuppressionRadius = 2;
+
+double
+median (std::vector<double> values)
+{
+  if (values.empty ())
+    return 0.0;
+  const auto middle = values.begin () + values.size () / 2;
+  std::nth_element (values.begin (), middle, values.end ());
+  return *middle;
+}
+
+}  // namespace
+
+void
+TopologySegmenter::validateSettings () const
+{
+  if (!sequence_ || sequence_->empty ())
+    throw KinematicsException ("topology segmentation of an empty sequence");
+  if (bins_ < 2)
+    throw KinematicsException ("the mu histogram needs at least 2 bins, got " + std::to_string (bins_));
+  if (minimum_drop_ < 0.0 || drop_ratio_ < 1.0 || baseline_window_ < 1)
+    throw KinematicsException ("invalid cut rule: minimum drop must be >= 0, drop ratio >= 1 "
+                               "and baseline window >= 1");
+  for (int f = 0; f < sequence_->size (); ++f)
+    if ((*sequence_)[f].empty () || (*sequence_)[f].faceCount () == 0)
+      throw KinematicsException ("the mesh has no vertices or no faces", sequence_->source (f), f);
+}
+
+void
+TopologySegmenter::computeFrameHistograms ()
+{
+  const int frame_count = sequence_->size ();
+  mu_.assign (frame_count, Eigen::VectorXd ());
+  histograms_.assign (frame_count, Eigen::VectorXd ());
+
+  // Sampled mu is cheap per frame: spread frames over the threads. Exact mu is expensive per
+  // frame: spread each frame's sources over the threads instead.
+  const int hardware = std::max (1u, std::thread::hardware_concurrency ());
+  const int threads = threads_ > 0 ? threads_ : hardware;
+  const bool per_frame = mu_function_.getMethod () == MuMethod::Sampled;
+  const int workers = per_frame ? std::min (threads, frame_count) : 1;
+
+  std::atomic<int> next_frame{0};
+  std::mutex progress_mutex;
+  int frames_done = 0;
+  std::exception_ptr failure;
+  auto work = [&] () {
+    MuFunction mu_function = mu_function_;
+    mu_function.setThreads (per_frame ? 1 : threads);
+    for (int f = next_frame++; f < frame_count; f = next_frame++)
+    {
+      try
+      {
+        const TriangleMesh& mesh = (*sequence_)[f];
+        mu_function.setInputMesh (mesh);
+        mu_function.compute (mu_[f]);
+        const Eigen::VectorXd weights = mu_function.getWeighting () == MuWeighting::Area
+                                            ? mesh.vertexAreas ()
+                                            : Eigen::VectorXd::Ones (mesh.vertexCount ());
+        histograms_[f] = muHistogram (normalizeMu (mesh, mu_[f]), weights, bins_);
+      }
+      catch (const KinematicsException& e)
+      {
+        std::lock_guard<std::mutex> lock (progress_mutex);
+        if (!failure)
+          failure = std::make_exception_ptr (e.withContext (sequence_->source (f), f));
+        next_frame = frame_count;
+        return;
+      }
+      std::lock_guard<std::mutex> lock (progress_mutex);
+      reportProgress (progress_, "topology", ++frames_done, frame_count);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < workers; ++t)
+    pool.emplace_back (work);
+  work ();
+  for (auto& thread : pool)
+    thread.join ();
+  if (failure)
+    std::rethrow_exception (failure);
+}
+
+std::vector<int>
+TopologySegmenter::findCuts () const
+{
+  const int pairs = static_cast<int> (correlations_.size ());
+  std::vector<double> drop (pairs);
+  for (int t = 0; t < pairs; ++t)
+    drop[t] = 1.0 - correlations_[t];
+
+  std::vector<char> candidate (pairs, 0);
+  for (int t = 0; t < pairs; ++t)
+  {
+    std::vector<double> neighbourhood;
+    for (int s = std::max (0, t - baseline_window_); s <= std::min (pairs - 1, t + baseline_window_); ++s)
+      if (s != t)
+        neighbourhood.push_back (drop[s]);
+    candidate[t] = drop[t] > minimum_drop_ && drop[t] > drop_ratio_ * median (neighbourhood);
+  }
+  std::vector<int> cuts;
+  for (int t = 0; t < pairs; ++t)
+  {
+    if (!candidate[t])
+      continue;
+    bool strongest = true;
+    for (int s = std::max (0, t - kSuppressionRadius); s <= std::min (pairs - 1, t + kSuppressionRadius); ++s)
+      if (s != t && candidate[s] && (drop[s] > drop[t] || (drop[s] == drop[t] && s < t)))
+        strongest = false;
+    if (strongest)
+      cuts.push_back (t + 1);  // the new interval starts at the later frame of the pair
+  }
+  return cuts;
+}
+
+void
+TopologySegmenter::segment (std::vector<Interval>& intervals)
+{
+  validateSettings ();
+  computeFrameHistograms ();
+  correlations_.resize (sequence_->size () - 1);
+  for (int t = 0; t + 1 < sequence_->size (); ++t)
+    correlations_[t] = histogramCorrelation (histograms_[t], histograms_[t + 1]);
+
+  intervals_.clear ();
+  int begin = 0;
+  for (int cut : findCuts ())
+  {
+    intervals_.push_back ({begin, cut - 1});
+    begin = cut;
+  }
+  intervals_.push_back ({begin, sequence_->size () - 1});
+  intervals = intervals_;
+}
+
+std::vector<int>
+TopologySegmenter::getCutFrames () const
+{
+  std::vector<int> cuts;
+  for (std::size_t i = 1; i < intervals_.size (); ++i)
+    cuts.push_back (intervals_[i].begin);
+  return cuts;
+}
+
+}  // namespace kinematics
+}  // namespace pcl

@@ -1,0 +1,134 @@
+#include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/synthetic/primitives.h>
+#include <pcl/kinematics/topology/histogram_correlation.h>
+#include <pcl/kinematics/topology/topology_segmenter.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace pcl::kinematics;
+
+namespace {
+
+/** An ellipsoid whose long axis breathes over time, with a little vertex noise. */
+TriangleMesh
+breathingEllipsoid (int frame, std::mt19937& rng, int subdivisions)
+{
+  // Connectivity varies from frame to frame, as in 3D video.
+  const TriangleMesh sphere = synthetic::makeIcosphere (1.0, subdivisions + frame % 2);
+  std::normal_distribution<double> noise (0.0, 0.003);
+  Vertices v = sphere.vertices ();
+  const double stretch = 2.0 + 0.3 * std::sin (0.4 * frame);
+  for (int i = 0; i < v.rows (); ++i)
+    v.row (i) = Eigen::RowVector3d (stretch * v (i, 0) + noise (rng), v (i, 1) + noise (rng), v (i, 2) + noise (rng));
+  return sphere.withVertices (v);
+}
+
+TriangleMesh
+wobblingTorus (int frame)
+{
+  return synthetic::makeTorus (2.0 + 0.05 * std::sin (0.5 * frame), 0.8, 48 + frame % 3, 20);
+}
+
+MeshSequence::ConstPtr
+sequenceWithTorusSpan (int frames, int torus_begin, int torus_end, int subdivisions = 3)
+{
+  std::mt19937 rng (7);
+  auto sequence = std::make_shared<MeshSequence> ();
+  for (int f = 0; f < frames; ++f)
+    sequence->addFrame (f >= torus_begin && f < torus_end ? wobblingTorus (f) : breathingEllipsoid (f, rng, subdivisions));
+  return sequence;
+}
+
+}  // namespace
+
+TEST (HistogramCorrelation, IsPearsonCorrelation)
+{
+  Eigen::VectorXd a (4), b (4);
+  a << 0.1, 0.2, 0.3, 0.4;
+  b << 0.4, 0.3, 0.2, 0.1;
+  EXPECT_NEAR (histogramCorrelation (a, a), 1.0, 1e-12);
+  EXPECT_NEAR (histogramCorrelation (a, b), -1.0, 1e-12);
+  EXPECT_NEAR (histogramCorrelation (a, 2.0 * a), 1.0, 1e-12);
+  EXPECT_EQ (histogramCorrelation (Eigen::VectorXd::Constant (4, 0.25), Eigen::VectorXd::Constant (4, 0.25)), 1.0);
+  EXPECT_THROW (histogramCorrelation (a, Eigen::VectorXd (3)), KinematicsException);
+}
+
+TEST (TopologySegmenter, OneIntervalWithoutTopologyChange)
+{
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequenceWithTorusSpan (30, -1, -1));
+  int reports = 0;
+  segmenter.setProgressCallback ([&] (const Progress& p) {
+    EXPECT_EQ (p.stage, "topology");
+    EXPECT_EQ (p.total, 30u);
+    ++reports;
+  });
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+  ASSERT_EQ (intervals.size (), 1u);
+  EXPECT_EQ (intervals[0], (Interval{0, 29}));
+  EXPECT_EQ (reports, 30);
+  EXPECT_EQ (segmenter.getCorrelations ().size (), 29u);
+  EXPECT_EQ (segmenter.getHistograms ().size (), 30u);
+  for (double c : segmenter.getCorrelations ())
+    EXPECT_GT (c, 0.8);
+}
+
+TEST (TopologySegmenter, CutsWhereTheGenusChangesAndChangesBack)
+{
+  for (MuMethod method : {MuMethod::Sampled, MuMethod::Exact})
+  {
+    TopologySegmenter segmenter;
+    // Exact mu is quadratic: a coarser surface keeps the test quick.
+    segmenter.setInputSequence (sequenceWithTorusSpan (36, 14, 23, method == MuMethod::Exact ? 2 : 3));
+    MuFunction mu_function;
+    mu_function.setMethod (method);
+    segmenter.setMuFunction (mu_function);
+    std::vector<Interval> intervals;
+    segmenter.segment (intervals);
+    ASSERT_EQ (intervals.size (), 3u) << "method " << static_cast<int> (method);
+    EXPECT_EQ (intervals[0], (Interval{0, 13}));
+    EXPECT_EQ (intervals[1], (Interval{14, 22}));
+    EXPECT_EQ (intervals[2], (Interval{23, 35}));
+    EXPECT_EQ (segmenter.getCutFrames (), (std::vector<int>{14, 23}));
+  }
+}
+
+TEST (TopologySegmenter, ASingleFrameIsOneInterval)
+{
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequenceWithTorusSpan (1, -1, -1));
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+  ASSERT_EQ (intervals.size (), 1u);
+  EXPECT_EQ (intervals[0], (Interval{0, 0}));
+  EXPECT_TRUE (segmenter.getCorrelations ().empty ());
+}
+
+TEST (TopologySegmenter, RejectsEmptyInputNamingTheFrame)
+{
+  TopologySegmenter segmenter;
+  std::vector<Interval> intervals;
+  EXPECT_THROW (segmenter.segment (intervals), KinematicsException);
+
+  auto sequence = std::make_shared<MeshSequence> ();
+  sequence->addFrame (synthetic::makeIcosphere (1.0, 2), "a.ply");
+  sequence->addFrame (TriangleMesh (), "b.ply");
+  segmenter.setInputSequence (sequence);
+  try
+  {
+    segmenter.segment (intervals);
+    FAIL () << "expected an exception";
+  }
+  catch (const KinematicsException& e)
+  {
+    EXPECT_EQ (e.file (), "b.ply");
+    EXPECT_EQ (e.frame (), 1);
+  }
+  segmenter.setInputSequence (sequenceWithTorusSpan (3, -1, -1));
+  segmenter.setHistogramBins (1);
+  EXPECT_THROW (segmenter.segment (intervals), KinematicsException);
+}
