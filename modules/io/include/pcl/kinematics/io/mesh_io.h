@@ -19,23 +19,38 @@ struct MeshAttributes
   std::vector<std::array<unsigned char, 3>> colors;
 };
 
-/** \brief Reads one triangle mesh; the format follows the extension: .ply (ASCII and binary),
-  * .obj, .off, .stl (ASCII and binary). Polygons with more than three corners are fanned into
-  * triangles; coincident vertices of a triangle soup (STL, or any file where every face has
-  * its own corners) are welded.
+/** \brief Reads one triangle mesh; the format follows the extension (case-insensitive):
+  * .ply (ASCII, binary little- and big-endian, any element/property layout), .obj, .off,
+  * .stl (ASCII and binary; binary when the size is exactly 84 + 50 * triangle count).
+  *
+  * Polygons with more than three corners are fanned into triangles around their first
+  * corner. A triangle soup -- every STL file, and any other file in which no vertex is used by
+  * two face corners -- is welded: vertices with bitwise-equal coordinates become one (exact
+  * welding, no tolerance, so nearly-equal vertices stay apart). Vertices that no face uses are
+  * kept; a file without faces gives a mesh without faces (a point set). The file is read whole
+  * into memory and parsed there (std::from_chars: exact and locale-independent).
   * \param[in] path the file
-  * \param[out] attributes when not null, receives the `label` and colour vertex properties of
-  *            a PLY file (left empty where absent)
+  * \param[out] attributes when not null, receives the `label` (any numeric type, converted to
+  *            int) and `red`/`green`/`blue` vertex properties of a PLY file (integer colours as
+  *            they are, float colours scaled from [0, 1]); left empty where absent and for the
+  *            other formats
   * \throws KinematicsException naming the file and what is wrong (missing, empty, truncated,
-  *         not a mesh, NaN or infinite coordinate, face index out of range)
+  *         no vertices, not a mesh of that format, NaN or infinite coordinate, face index out
+  *         of range, a face of fewer than three corners), with the line or byte where known
   */
 TriangleMesh
 loadMesh (const std::string& path, MeshAttributes* attributes = nullptr);
 
 /** \brief Writes \a mesh to \a path in the format of its extension (.ply, .obj, .off, .stl).
-  * PLY is written binary little-endian unless \a ascii, with \a attributes as vertex
-  * properties. The file appears whole or not at all (written to a temporary name, then renamed).
-  * \throws KinematicsException when the file cannot be written or attribute sizes disagree.
+  *
+  * PLY is written binary little-endian unless \a ascii, with double coordinates (an exact
+  * round trip), `int label` and `uchar red, green, blue` when \a attributes has them. OBJ and
+  * OFF print the shortest decimal text that reads back exactly. STL is binary unless \a ascii,
+  * in float precision as the format demands. Only PLY stores \a attributes; the other formats
+  * ignore them. The file appears whole or not at all (written to a temporary name in the same
+  * folder, then renamed over \a path).
+  * \throws KinematicsException when the folder does not exist, the file cannot be written,
+  *         the extension is unknown or the attribute sizes disagree with the vertex count.
   */
 void
 saveMesh (const std::string& path, const TriangleMesh& mesh, const MeshAttributes& attributes = {},

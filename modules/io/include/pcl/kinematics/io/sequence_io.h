@@ -12,27 +12,41 @@ namespace io {
 
 /** \brief The frame files that \a spec names, in frame order.
   *
-  * \a spec is a directory (every mesh file in it), a glob such as `capture/mesh_*.ply`, or a
-  * single file. Frames are ordered by the last number in the file name, so `7.obj` comes
-  * before `10.obj`, whatever the zero padding; names without a number sort after, by name.
-  * \throws KinematicsException when nothing matches or the path does not exist.
+  * \a spec is a directory (every visible .ply/.obj/.off/.stl file in it, not recursive), a
+  * glob such as `capture/mesh_*.ply` (POSIX glob(3); only the matches with a mesh extension),
+  * or a single file (taken whatever its extension). Names starting with '.' are skipped in
+  * directories and globs. Frames are ordered by the last number in the file name, so `7.obj`
+  * comes before `10.obj`, whatever the zero padding and however many digits; names without a
+  * number sort after, by name.
+  * \throws KinematicsException when the path does not exist, a directory has no mesh file, or
+  *         a glob matches no mesh file.
   */
 std::vector<std::string>
 listSequenceFiles (const std::string& spec);
 
 /** \brief Loads the sequence that \a spec names (see listSequenceFiles()), one frame per file.
-  * Frames that share their triangles share one topology. Reports progress as stage "load".
-  * \throws KinematicsException naming the file and frame of the first bad frame.
+  *
+  * Frames that have exactly the triangles of frame 0 share its MeshTopology, computed once.
+  * Frames are parsed in parallel (up to the hardware's thread count, at most 8); \a progress is
+  * called with stage "load" only from the calling thread, from 0 to the frame count. A
+  * callback that throws stops the load and its exception propagates.
+  * \throws KinematicsException naming the file and frame (its index in the sequence) of the
+  *         first bad frame, whichever thread found it.
   */
 MeshSequence
 loadMeshSequence (const std::string& spec, const ProgressCallback& progress = {});
 
-/** \brief Loads \a files, in the order given, as one sequence. */
+/** \brief Loads \a files, in the order given, as one sequence (see the overload above).
+  * \throws KinematicsException when \a files is empty or a frame is bad.
+  */
 MeshSequence
 loadMeshSequence (const std::vector<std::string>& files, const ProgressCallback& progress = {});
 
-/** \brief Writes every frame as `<directory>/<prefix>NNNN.<extension>` (4-digit frame number),
-  * creating the directory. \throws KinematicsException when a file cannot be written.
+/** \brief Writes every frame as `<directory>/<prefix>NNNN.<extension>` (frame number with at
+  * least 4 digits; \a extension with or without its dot), creating the directory. Each file
+  * is written atomically with saveMesh() defaults (binary PLY, binary STL).
+  * \throws KinematicsException when the extension is unknown or a file cannot be written,
+  *         naming the file and frame.
   */
 void
 saveMeshSequence (const std::string& directory, const MeshSequence& sequence,

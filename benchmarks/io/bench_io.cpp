@@ -1,0 +1,120 @@
+// Reading speed: the whole crane capture (175 frames of 10,002 vertices, the target being
+// under 3 s), and one 40,962-vertex sphere in every format.
+
+#include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/sequence_io.h>
+#include <pcl/kinematics/synthetic/primitives.h>
+
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace pcl::kinematics;
+
+fs::path
+sharedDataDir ()
+{
+  const char* from_env = std::getenv ("PCL_KINEMATICS_DATA_DIR");
+  return from_env ? fs::path (from_env) : fs::path (PCL_KINEMATICS_DATA_DIR);
+}
+
+std::uintmax_t
+folderBytes (const fs::path& folder)
+{
+  std::uintmax_t bytes = 0;
+  for (const auto& entry : fs::directory_iterator (folder))
+    if (entry.is_regular_file ())
+      bytes += entry.file_size ();
+  return bytes;
+}
+
+void
+BM_LoadCraneSequence (benchmark::State& state)
+{
+  const fs::path crane = sharedDataDir () / "crane";
+  if (!fs::is_directory (crane))
+  {
+    state.SkipWithError (("the crane capture is not on this machine (looked in " + crane.string () + ")").c_str ());
+    return;
+  }
+  int frames = 0;
+  for (auto _ : state)
+  {
+    const MeshSequence sequence = io::loadMeshSequence (crane.string ());
+    frames = sequence.size ();
+    benchmark::DoNotOptimize (sequence[frames - 1].vertices ().data ());
+  }
+  state.counters["frames"] = frames;
+  state.counters["frames_per_s"] = benchmark::Counter (static_cast<double> (frames) * state.iterations (),
+                                                       benchmark::Counter::kIsRate);
+  state.SetBytesProcessed (static_cast<std::int64_t> (folderBytes (crane)) * state.iterations ());
+}
+BENCHMARK (BM_LoadCraneSequence)->Unit (benchmark::kMillisecond)->Iterations (3)->UseRealTime ();
+
+/** A 40,962-vertex sphere written once in every format, in a folder removed at exit. */
+class SphereFiles
+{
+public:
+  SphereFiles ()
+    : folder_ (fs::temp_directory_path () / ("pcl_kinematics_bench_io_" + std::to_string (::getpid ())))
+  {
+    fs::create_directories (folder_);
+    const TriangleMesh sphere = synthetic::makeIcosphere (1.0, 6);
+    io::saveMesh (path ("binary.ply"), sphere);
+    io::saveMesh (path ("ascii.ply"), sphere, {}, true);
+    io::saveMesh (path ("sphere.obj"), sphere);
+    io::saveMesh (path ("sphere.off"), sphere);
+    io::saveMesh (path ("binary.stl"), sphere);
+    io::saveMesh (path ("ascii.stl"), sphere, {}, true);
+  }
+
+  ~SphereFiles ()
+  {
+    std::error_code error;
+    fs::remove_all (folder_, error);
+  }
+
+  std::string
+  path (const std::string& name) const
+  {
+    return (folder_ / name).string ();
+  }
+
+private:
+  fs::path folder_;
+};
+
+const SphereFiles&
+sphereFiles ()
+{
+  static const SphereFiles files;
+  return files;
+}
+
+void
+BM_LoadMesh (benchmark::State& state, const std::string& name)
+{
+  const std::string path = sphereFiles ().path (name);
+  for (auto _ : state)
+  {
+    const TriangleMesh mesh = io::loadMesh (path);
+    benchmark::DoNotOptimize (mesh.vertices ().data ());
+  }
+  state.SetBytesProcessed (static_cast<std::int64_t> (fs::file_size (path)) * state.iterations ());
+}
+BENCHMARK_CAPTURE (BM_LoadMesh, ply_binary, std::string ("binary.ply"))->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (BM_LoadMesh, ply_ascii, std::string ("ascii.ply"))->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (BM_LoadMesh, obj, std::string ("sphere.obj"))->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (BM_LoadMesh, off, std::string ("sphere.off"))->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (BM_LoadMesh, stl_binary, std::string ("binary.stl"))->Unit (benchmark::kMillisecond);
+BENCHMARK_CAPTURE (BM_LoadMesh, stl_ascii, std::string ("ascii.stl"))->Unit (benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN ();

@@ -1,0 +1,15 @@
+pcl_kinematics_add_module(io
+  SOURCES
+    src/file_access.cpp
+    src/ply_format.cpp
+    src/obj_format.cpp
+    src/off_format.cpp
+    src/stl_format.cpp
+    src/mesh_io.cpp
+    src/sequence_io.cpp
+    src/skeleton_io.cpp
+    src/pcl_conversions.cpp
+  # pcl_conversions.h is a public header that includes PCL's mesh and cloud types, so
+  # pcl_common is public; its imported include directories reach users as SYSTEM.
+  PUBLIC_DEPS pcl_kinematics::common pcl_common
+  PRIVATE_DEPS nlohmann_json::nlohmann_json Threads::Threads)

@@ -1,0 +1,117 @@
+// The only file of the library that includes PCL: adapters between TriangleMesh and PCL's
+// mesh and cloud types.
+
+#include <pcl/kinematics/io/pcl_conversions.h>
+
+#include <pcl/kinematics/common/exceptions.h>
+
+#include <pcl/PCLPointField.h>
+#include <pcl/conversions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace pcl {
+namespace kinematics {
+namespace io {
+namespace {
+
+Faces
+fanPolygons (const std::vector<pcl::Vertices>& polygons, std::size_t vertex_count)
+{
+  std::size_t triangle_count = 0;
+  for (std::size_t p = 0; p < polygons.size (); ++p)
+  {
+    const auto& corners = polygons[p].vertices;
+    if (corners.size () < 3)
+      throw KinematicsException ("polygon " + std::to_string (p) + " has " + std::to_string (corners.size ()) +
+                                 " corners; at least 3 are needed");
+    for (const auto index : corners)
+      // pcl::index_t is signed or unsigned depending on how PCL was built.
+      if (static_cast<long long> (index) < 0 || static_cast<unsigned long long> (index) >= vertex_count)
+        throw KinematicsException ("polygon " + std::to_string (p) + " uses vertex " + std::to_string (index) +
+                                   ", out of range for " + std::to_string (vertex_count) + " points");
+    triangle_count += corners.size () - 2;
+  }
+  Faces faces (static_cast<Eigen::Index> (triangle_count), 3);
+  Eigen::Index row = 0;
+  for (const pcl::Vertices& polygon : polygons)
+    for (std::size_t k = 1; k + 1 < polygon.vertices.size (); ++k)  // fan around the first corner
+      faces.row (row++) << static_cast<int> (polygon.vertices[0]), static_cast<int> (polygon.vertices[k]),
+          static_cast<int> (polygon.vertices[k + 1]);
+  return faces;
+}
+
+std::vector<pcl::Vertices>
+trianglesOf (const TriangleMesh& mesh)
+{
+  const Faces& faces = mesh.faces ();
+  std::vector<pcl::Vertices> polygons (static_cast<std::size_t> (faces.rows ()));
+  for (Eigen::Index f = 0; f < faces.rows (); ++f)
+    polygons[f].vertices = {static_cast<pcl::index_t> (faces (f, 0)), static_cast<pcl::index_t> (faces (f, 1)),
+                            static_cast<pcl::index_t> (faces (f, 2))};
+  return polygons;
+}
+
+}  // namespace
+
+TriangleMesh
+fromPolygonMesh (const pcl::PolygonMesh& polygon_mesh)
+{
+  for (const char* axis : {"x", "y", "z"})
+  {
+    const auto& fields = polygon_mesh.cloud.fields;
+    const bool found = std::any_of (fields.begin (), fields.end (),
+                                    [axis] (const pcl::PCLPointField& field) { return field.name == axis; });
+    if (!found)
+      throw KinematicsException (std::string ("the PolygonMesh cloud has no '") + axis + "' field");
+  }
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::fromPCLPointCloud2 (polygon_mesh.cloud, cloud);
+  return fromPointCloud (cloud, polygon_mesh.polygons);
+}
+
+pcl::PolygonMesh
+toPolygonMesh (const TriangleMesh& mesh)
+{
+  pcl::PolygonMesh polygon_mesh;
+  pcl::toPCLPointCloud2 (*toPointCloud (mesh), polygon_mesh.cloud);
+  polygon_mesh.polygons = trianglesOf (mesh);
+  return polygon_mesh;
+}
+
+TriangleMesh
+fromPointCloud (const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<pcl::Vertices>& polygons)
+{
+  Vertices vertices (static_cast<Eigen::Index> (cloud.size ()), 3);
+  for (std::size_t i = 0; i < cloud.size (); ++i)
+  {
+    const pcl::PointXYZ& point = cloud[i];
+    if (!std::isfinite (point.x) || !std::isfinite (point.y) || !std::isfinite (point.z))
+      throw KinematicsException ("point " + std::to_string (i) + " has a coordinate that is NaN or infinite");
+    vertices.row (static_cast<Eigen::Index> (i)) << point.x, point.y, point.z;
+  }
+  return TriangleMesh (std::move (vertices), fanPolygons (polygons, cloud.size ()));
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr
+toPointCloud (const TriangleMesh& mesh)
+{
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>> ();
+  cloud->resize (static_cast<std::size_t> (mesh.vertexCount ()));
+  for (int v = 0; v < mesh.vertexCount (); ++v)
+  {
+    const Eigen::Vector3d p = mesh.vertex (v);
+    (*cloud)[v] = pcl::PointXYZ (static_cast<float> (p.x ()), static_cast<float> (p.y ()),
+                                 static_cast<float> (p.z ()));
+  }
+  cloud->width = static_cast<std::uint32_t> (cloud->size ());
+  cloud->height = 1;
+  cloud->is_dense = true;
+  return cloud;
+}
+
+}  // namespace io
+}  // namespace kinematics
+}  // namespace pcl

@@ -1,0 +1,8 @@
+pcl_kinematics_add_test(io
+  SOURCES
+    test_mesh_formats.cpp
+    test_mesh_errors.cpp
+    test_sequence_io.cpp
+    test_skeleton_io.cpp
+    test_pcl_conversions.cpp
+  LIBS pcl_kinematics::io pcl_kinematics::synthetic nlohmann_json::nlohmann_json)
