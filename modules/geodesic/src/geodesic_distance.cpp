@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace pcl {
 namespace kinematics {
@@ -67,7 +66,8 @@ GeodesicDistance::setInputMesh (const TriangleMesh& mesh)
   for (std::size_t i = 0; i < neighbor_edges.size (); ++i)
     arcs_[i] = {topology.neighbors ()[i], mesh_.edgeLengths ()[neighbor_edges[i]]};
   buildFaceIncidence ();
-  frozen_.assign (mesh_.vertexCount (), 0);
+  slot_.assign (mesh_.vertexCount (), kNotQueued);
+  heap_.reserve (mesh_.vertexCount ());
 }
 
 void
@@ -112,34 +112,103 @@ GeodesicDistance::run (const std::vector<int>& sources, double max_distance, Eig
 {
   const int n = mesh_.vertexCount ();
   distances.setConstant (n, kUnreachable);
-  std::fill (frozen_.begin (), frozen_.end (), 0);
+  std::fill (slot_.begin (), slot_.end (), kNotQueued);
   heap_.clear ();
   for (int s : sources)
   {
     if (s < 0 || s >= n)
       throw KinematicsException ("geodesic source vertex " + std::to_string (s) +
                                  " is out of range for " + std::to_string (n) + " vertices");
-    distances[s] = 0.0;
-    heap_.push_back ({0.0, s});
-    if (method_ == GeodesicMethod::FastMarching)
-      seedSourceNeighbourhood (s, distances);
+    push (s, 0.0, distances);
   }
-  const auto later = std::greater<HeapEntry> ();
-  std::make_heap (heap_.begin (), heap_.end (), later);
+  if (method_ == GeodesicMethod::FastMarching)
+    for (int s : sources)
+      seedSourceNeighbourhood (s, distances);
   while (!heap_.empty ())
   {
-    std::pop_heap (heap_.begin (), heap_.end (), later);
-    const HeapEntry top = heap_.back ();
-    heap_.pop_back ();
-    if (frozen_[top.vertex] || top.distance > distances[top.vertex])
-      continue;  // a stale entry: the vertex was reached more cheaply since
-    if (top.distance > max_distance)
+    const int v = popNearest (distances);
+    if (distances[v] > max_distance)
       break;
-    frozen_[top.vertex] = 1;
-    relaxEdges (top.vertex, distances);
+    relaxEdges (v, distances);
     if (method_ == GeodesicMethod::FastMarching)
-      relaxTriangles (top.vertex, distances);
+      relaxTriangles (v, distances);
   }
+}
+
+void
+GeodesicDistance::push (int v, double distance, Eigen::VectorXd& distances)
+{
+  // Lowers v's tentative distance, inserting it in the heap if it is not queued yet.
+  distances[v] = distance;
+  if (slot_[v] == kNotQueued)
+  {
+    slot_[v] = static_cast<int> (heap_.size ());
+    heap_.push_back (v);
+  }
+  siftUp (slot_[v], distances);
+}
+
+int
+GeodesicDistance::popNearest (const Eigen::VectorXd& distances)
+{
+  const int nearest = heap_.front ();
+  slot_[nearest] = kFrozen;
+  const int last = heap_.back ();
+  heap_.pop_back ();
+  if (!heap_.empty ())
+  {
+    heap_.front () = last;
+    slot_[last] = 0;
+    siftDown (0, distances);
+  }
+  return nearest;
+}
+
+void
+GeodesicDistance::siftUp (int index, const Eigen::VectorXd& distances)
+{
+  const int v = heap_[index];
+  const double key = distances[v];
+  while (index > 0)
+  {
+    const int parent = (index - 1) / 4;
+    if (distances[heap_[parent]] <= key)
+      break;
+    heap_[index] = heap_[parent];
+    slot_[heap_[index]] = index;
+    index = parent;
+  }
+  heap_[index] = v;
+  slot_[v] = index;
+}
+
+void
+GeodesicDistance::siftDown (int index, const Eigen::VectorXd& distances)
+{
+  const int size = static_cast<int> (heap_.size ());
+  const int v = heap_[index];
+  const double key = distances[v];
+  while (true)
+  {
+    const int first_child = 4 * index + 1;
+    if (first_child >= size)
+      break;
+    int best = first_child;
+    double best_key = distances[heap_[first_child]];
+    for (int c = first_child + 1; c < std::min (first_child + 4, size); ++c)
+      if (distances[heap_[c]] < best_key)
+      {
+        best_key = distances[heap_[c]];
+        best = c;
+      }
+    if (best_key >= key)
+      break;
+    heap_[index] = heap_[best];
+    slot_[heap_[index]] = index;
+    index = best;
+  }
+  heap_[index] = v;
+  slot_[v] = index;
 }
 
 void
@@ -153,11 +222,8 @@ GeodesicDistance::seedSourceNeighbourhood (int source, Eigen::VectorXd& distance
   const Eigen::RowVector3d origin = mesh_.vertices ().row (source);
   auto seed = [&] (int v) {
     const double euclidean = (mesh_.vertices ().row (v) - origin).norm ();
-    if (euclidean < distances[v])
-    {
-      distances[v] = euclidean;
-      heap_.push_back ({euclidean, v});
-    }
+    if (!frozen (v) && euclidean < distances[v])
+      push (v, euclidean, distances);
   };
   for (int i = offsets[source]; i < offsets[source + 1]; ++i)
   {
@@ -177,12 +243,8 @@ GeodesicDistance::relaxEdges (int v, Eigen::VectorXd& distances)
   {
     const int w = arcs_[i].to;
     const double candidate = dv + arcs_[i].length;
-    if (!frozen_[w] && candidate < distances[w])
-    {
-      distances[w] = candidate;
-      heap_.push_back ({candidate, w});
-      std::push_heap (heap_.begin (), heap_.end (), std::greater<HeapEntry> ());
-    }
+    if (candidate < distances[w] && !frozen (w))
+      push (w, candidate, distances);
   }
 }
 
@@ -200,17 +262,13 @@ GeodesicDistance::relaxTriangles (int v, Eigen::VectorXd& distances)
     const int q = faces (f, (corner + 2) % 3);
     for (const auto& [other, target] : {std::pair<int, int>{p, q}, std::pair<int, int>{q, p}})
     {
-      if (!frozen_[other] || frozen_[target])
+      if (!frozen (other) || frozen (target))
         continue;
       const double candidate =
           triangleArrival (points.row (v).transpose (), distances[v], points.row (other).transpose (),
                            distances[other], points.row (target).transpose ());
       if (candidate < distances[target])
-      {
-        distances[target] = candidate;
-        heap_.push_back ({candidate, target});
-        std::push_heap (heap_.begin (), heap_.end (), std::greater<HeapEntry> ());
-      }
+        push (target, candidate, distances);
     }
   }
 }

@@ -107,15 +107,24 @@ private:
   /** Faces around each vertex, CSR: face_offsets_[v] .. face_offsets_[v+1] into incident_faces_. */
   std::vector<int> face_offsets_;
   std::vector<int> incident_faces_;
-  /** Work arrays reused between calls. */
-  std::vector<char> frozen_;
-  struct HeapEntry
-  {
-    double distance;
-    int vertex;
-    bool operator> (const HeapEntry& other) const { return distance > other.distance; }
-  };
-  std::vector<HeapEntry> heap_;
+  /** Work arrays reused between calls: an indexed 4-ary min-heap of vertices keyed by their
+    * tentative distance (decrease-key in place, so the heap never holds stale entries), and each
+    * vertex's slot in it (kNotQueued, kFrozen, or its index). */
+  std::vector<int> heap_;
+  std::vector<int> slot_;
+  static constexpr int kNotQueued = -1;
+  static constexpr int kFrozen = -2;
+
+  void
+  push (int v, double distance, Eigen::VectorXd& distances);
+  int
+  popNearest (const Eigen::VectorXd& distances);
+  void
+  siftUp (int index, const Eigen::VectorXd& distances);
+  void
+  siftDown (int index, const Eigen::VectorXd& distances);
+  bool
+  frozen (int v) const { return slot_[v] == kFrozen; }
 };
 
 }  // namespace kinematics
