@@ -9,6 +9,7 @@ pcl_kinematics_add_module(io
     src/sequence_io.cpp
     src/skeleton_io.cpp
     src/pcl_conversions.cpp
+    src/text_file.cpp
   # pcl_conversions.h is a public header that includes PCL's mesh and cloud types, so
   # pcl_common is public; its imported include directories reach users as SYSTEM.
   PUBLIC_DEPS pcl_kinematics::common pcl_common

@@ -88,7 +88,8 @@ binaryStlTriangle (float bad_coordinate)
 std::string
 pngBytes ()
 {
-  std::string bytes ("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x06\0\0\0", 33);
+  static const char kSignatureAndHeader[] = "\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x06\0\0\0";
+  std::string bytes (kSignatureAndHeader, sizeof (kSignatureAndHeader) - 1);
   std::mt19937 random (7);
   for (int i = 0; i < 200; ++i)
     bytes += static_cast<char> (random () & 0xff);

@@ -4,6 +4,8 @@
 
 #include <pcl/kinematics/common/exceptions.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -145,7 +147,13 @@ loadRawMesh (const std::string& path, FileBuffer& buffer)
                  : extension == "off" ? parseOff (data)
                                       : parseStl (data);
   if (mesh.vertexCount () == 0)
-    throw KinematicsException ("the file contains no vertices: not a " + extension + " mesh, or an empty one");
+  {
+    std::string format = extension;
+    std::transform (format.begin (), format.end (), format.begin (),
+                    [] (unsigned char c) { return static_cast<char> (std::toupper (c)); });
+    throw KinematicsException ("the file contains no vertices: an empty mesh, or not a mesh in the " +
+                               format + " format");
+  }
   if (mesh.soup || isTriangleSoup (mesh))
     weldCoincidentVertices (mesh);
   return mesh;

@@ -408,10 +408,9 @@ slotOf (const PlyProperty& property)
   {
     const char* name;
     VertexSlot slot;
-  } names[] = {{"x", VertexSlot::X},         {"y", VertexSlot::Y},         {"z", VertexSlot::Z},
-               {"label", VertexSlot::Label}, {"red", VertexSlot::Red},     {"green", VertexSlot::Green},
-               {"blue", VertexSlot::Blue},   {"r", VertexSlot::Red},       {"g", VertexSlot::Green},
-               {"b", VertexSlot::Blue}};
+  } names[] = {{"x", VertexSlot::X},         {"y", VertexSlot::Y},     {"z", VertexSlot::Z},
+               {"label", VertexSlot::Label}, {"red", VertexSlot::Red}, {"green", VertexSlot::Green},
+               {"blue", VertexSlot::Blue}};
   for (const auto& entry : names)
     if (property.name == entry.name)
       return entry.slot;
