@@ -196,6 +196,22 @@ TEST_F (PlyIo, HandWrittenAsciiWithCrLfCommentsAndPolygons)
   EXPECT_TRUE (mesh.topology ().boundaryLoops ().empty ());
 }
 
+TEST_F (PlyIo, AsciiIntegersWrittenAsFloats)
+{
+  writeBytes (path ("floats.ply"),
+              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+              "property int label\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+              "0 0 0 1.0\n1 0 0 2\n0 1 0 3.0e0\n3.0 0.0 1 2.0\n");
+  io::MeshAttributes attributes;
+  const TriangleMesh mesh = io::loadMesh (path ("floats.ply"), &attributes);
+  EXPECT_EQ (mesh.faceCount (), 1);
+  EXPECT_EQ (attributes.labels, (std::vector<int>{1, 2, 3}));
+  writeBytes (path ("half.ply"),
+              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+              "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1.5 2\n");
+  EXPECT_TRUE (throwsWith ([&] { io::loadMesh (path ("half.ply")); }, {"half.ply", "'1.5'", "is not an integer"}));
+}
+
 TEST_F (PlyIo, VertexOnlyFileIsAPointSet)
 {
   writeBytes (path ("points.ply"),

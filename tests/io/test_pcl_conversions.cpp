@@ -10,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+#include <limits>
+
 using namespace pcl::kinematics;
 using namespace pcl::kinematics::test;
 
@@ -69,6 +72,49 @@ TEST (PclConversions, CloudsWithExtraFieldsConvert)
   EXPECT_EQ (mesh.vertexCount (), 3);
   EXPECT_EQ (mesh.vertices () (1, 0), 1.0);
   EXPECT_EQ (mesh.vertices () (2, 2), 0.5);
+}
+
+namespace {
+
+/** A cloud of \a points with double x, y, z fields, built by hand as another tool might. */
+pcl::PCLPointCloud2
+makeDoubleCloud (const std::vector<Eigen::Vector3d>& points)
+{
+  pcl::PCLPointCloud2 cloud;
+  for (int c = 0; c < 3; ++c)
+  {
+    pcl::PCLPointField field;
+    field.name = std::string (1, "xyz"[c]);
+    field.offset = static_cast<std::uint32_t> (8 * c);
+    field.datatype = pcl::PCLPointField::FLOAT64;
+    field.count = 1;
+    cloud.fields.push_back (field);
+  }
+  cloud.point_step = 24;
+  cloud.width = static_cast<std::uint32_t> (points.size ());
+  cloud.height = 1;
+  cloud.row_step = cloud.point_step * cloud.width;
+  cloud.data.resize (cloud.row_step);
+  for (std::size_t i = 0; i < points.size (); ++i)
+    std::memcpy (cloud.data.data () + 24 * i, points[i].data (), 24);
+  return cloud;
+}
+
+}  // namespace
+
+TEST (PclConversions, DoubleFieldsKeepTheirPrecision)
+{
+  pcl::PolygonMesh polygon_mesh;
+  polygon_mesh.cloud = makeDoubleCloud ({{0.1, 0.2, 0.3}, {1.0 / 3.0, 0.0, 0.0}, {0.0, 1.0 + 1e-12, 0.0}});
+  pcl::Vertices triangle;
+  triangle.vertices = {0, 1, 2};
+  polygon_mesh.polygons = {triangle};
+  const TriangleMesh mesh = io::fromPolygonMesh (polygon_mesh);
+  EXPECT_EQ (mesh.vertices () (1, 0), 1.0 / 3.0);
+  EXPECT_EQ (mesh.vertices () (2, 1), 1.0 + 1e-12);
+
+  polygon_mesh.cloud.data.resize (50);  // shorter than 3 points of 24 bytes
+  EXPECT_TRUE (throwsWith ([&] { io::fromPolygonMesh (polygon_mesh); }, {"smaller than its width"}));
 }
 
 TEST (PclConversions, BadInputThrows)

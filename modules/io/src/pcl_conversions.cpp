@@ -6,10 +6,12 @@
 #include <pcl/kinematics/common/exceptions.h>
 
 #include <pcl/PCLPointField.h>
-#include <pcl/conversions.h>
+#include <pcl/conversions.h>  // toPCLPointCloud2
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace pcl {
@@ -59,17 +61,65 @@ trianglesOf (const TriangleMesh& mesh)
 TriangleMesh
 fromPolygonMesh (const pcl::PolygonMesh& polygon_mesh)
 {
-  for (const char* axis : {"x", "y", "z"})
+  // The coordinates are read from the blob directly rather than through
+  // pcl::fromPCLPointCloud2: that keeps double fields at full precision (PCL's field mapping
+  // only matches float x/y/z and prints a warning otherwise) and checks the sizes first.
+  const pcl::PCLPointCloud2& cloud = polygon_mesh.cloud;
+  const pcl::PCLPointField* axes[3] = {nullptr, nullptr, nullptr};
+  for (const pcl::PCLPointField& field : cloud.fields)
+    for (int c = 0; c < 3; ++c)
+      if (field.name == std::string (1, "xyz"[c]) && !axes[c])
+        axes[c] = &field;
+  for (int c = 0; c < 3; ++c)
   {
-    const auto& fields = polygon_mesh.cloud.fields;
-    const bool found = std::any_of (fields.begin (), fields.end (),
-                                    [axis] (const pcl::PCLPointField& field) { return field.name == axis; });
-    if (!found)
-      throw KinematicsException (std::string ("the PolygonMesh cloud has no '") + axis + "' field");
+    if (!axes[c])
+      throw KinematicsException (std::string ("the PolygonMesh cloud has no '") + "xyz"[c] + "' field");
+    if (axes[c]->datatype != pcl::PCLPointField::FLOAT32 && axes[c]->datatype != pcl::PCLPointField::FLOAT64)
+      throw KinematicsException (std::string ("the PolygonMesh cloud's '") + "xyz"[c] +
+                                 "' field is neither float32 nor float64");
+    const std::size_t size = axes[c]->datatype == pcl::PCLPointField::FLOAT32 ? 4 : 8;
+    if (axes[c]->offset + size > cloud.point_step)
+      throw KinematicsException (std::string ("the PolygonMesh cloud's '") + "xyz"[c] +
+                                 "' field lies outside its point_step");
   }
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  pcl::fromPCLPointCloud2 (polygon_mesh.cloud, cloud);
-  return fromPointCloud (cloud, polygon_mesh.polygons);
+  const std::size_t width = cloud.width;
+  const std::size_t height = cloud.height;
+  if (width > 0 && height > 0 &&
+      (static_cast<std::size_t> (cloud.row_step) < width * cloud.point_step ||
+       cloud.data.size () < static_cast<std::size_t> (cloud.row_step) * (height - 1) + width * cloud.point_step))
+    throw KinematicsException ("the PolygonMesh cloud's data (" + std::to_string (cloud.data.size ()) +
+                               " bytes) is smaller than its width, height and point_step say");
+
+  const bool swap = cloud.is_bigendian != (__BYTE_ORDER__ == __ORDER_BIG_ENDIAN__);
+  const auto load = [swap] (const std::uint8_t* p, bool is_double) {
+    std::uint8_t bytes[8];
+    const std::size_t size = is_double ? 8 : 4;
+    std::copy (p, p + size, bytes);
+    if (swap)
+      std::reverse (bytes, bytes + size);
+    if (is_double)
+    {
+      double value;
+      std::memcpy (&value, bytes, 8);
+      return value;
+    }
+    float value;
+    std::memcpy (&value, bytes, 4);
+    return static_cast<double> (value);
+  };
+  Vertices vertices (static_cast<Eigen::Index> (width * height), 3);
+  for (std::size_t row = 0; row < height; ++row)
+    for (std::size_t column = 0; column < width; ++column)
+    {
+      const std::size_t i = row * width + column;
+      const std::uint8_t* point = cloud.data.data () + row * cloud.row_step + column * cloud.point_step;
+      for (int c = 0; c < 3; ++c)
+        vertices (static_cast<Eigen::Index> (i), c) =
+            load (point + axes[c]->offset, axes[c]->datatype == pcl::PCLPointField::FLOAT64);
+      if (!vertices.row (static_cast<Eigen::Index> (i)).allFinite ())
+        throw KinematicsException ("point " + std::to_string (i) + " has a coordinate that is NaN or infinite");
+    }
+  return TriangleMesh (std::move (vertices), fanPolygons (polygon_mesh.polygons, width * height));
 }
 
 pcl::PolygonMesh

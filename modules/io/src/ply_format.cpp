@@ -220,20 +220,12 @@ public:
   }
 
   double
-  readScalar (PlyType type)
+  readScalar (PlyType)
   {
+    // Integer properties too: some writers print every value as "3.0".
     const char* token = nextToken ();
     double value = 0.0;
-    const char* after = nullptr;
-    if (isFloatType (type))
-      after = parseDouble (token, end_, value);
-    else
-    {
-      long long integer = 0;
-      after = parseInteger (token, end_, integer);
-      value = static_cast<double> (integer);
-    }
-    finishToken (token, after, isFloatType (type) ? "a number" : "an integer");
+    finishToken (token, parseDouble (token, end_, value), "a number");
     return value;
   }
 
@@ -242,7 +234,17 @@ public:
   {
     const char* token = nextToken ();
     long long value = 0;
-    finishToken (token, parseInteger (token, end_, value), "an integer");
+    const char* after = parseInteger (token, end_, value);
+    if (after && after != end_ && (*after == '.' || *after == 'e' || *after == 'E'))
+    {
+      double number = 0.0;  // "3.0" is a fine count or index; "3.5" is not
+      after = parseDouble (token, end_, number);
+      if (after && number == std::floor (number) && std::fabs (number) < 9.0e18)
+        value = static_cast<long long> (number);
+      else
+        after = nullptr;
+    }
+    finishToken (token, after, "an integer");
     return value;
   }
 
