@@ -2,4 +2,4 @@ pcl_kinematics_add_test(alignment
   SOURCES
     test_arap_deformation.cpp
     test_geodesic_correspondence.cpp
-  LIBS pcl_kinematics::alignment pcl_kinematics::synthetic)
+  LIBS pcl_kinematics::alignment pcl_kinematics::synthetic Threads::Threads)

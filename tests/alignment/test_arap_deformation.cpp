@@ -13,6 +13,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <thread>
 
 using namespace pcl::kinematics;
 using ::testing::HasSubstr;
@@ -311,6 +312,40 @@ TEST (ArapDeformation, ReusesOneFactorisationAcrossFramesAndIterations)
   arap.factorize ();
   arap.factorize ();
   EXPECT_EQ (arap.getFactorizationCount (), 3);
+}
+
+TEST (ArapDeformation, CopiesShareTheFactorisationAndDeformInParallel)
+{
+  const TriangleMesh mesh = synthetic::makeIcosphere (1.0, 3);
+  ArapDeformation arap;
+  arap.setInputMesh (std::make_shared<TriangleMesh> (mesh));
+  arap.setConstraintVertices (allVertices (mesh));
+  arap.factorize ();
+  std::vector<Vertices> targets;
+  for (int frame = 0; frame < 4; ++frame)
+  {
+    const Eigen::Matrix3d r = Eigen::AngleAxisd (0.3 * frame, Eigen::Vector3d::UnitX ()).toRotationMatrix ();
+    Vertices t = transformed (mesh.vertices (), r, Eigen::RowVector3d::Zero ());
+    t.col (2) *= 1.0 + 0.1 * frame;  // not rigid
+    targets.push_back (t);
+  }
+  std::vector<Vertices> sequential (targets.size ()), parallel (targets.size ());
+  for (std::size_t f = 0; f < targets.size (); ++f)
+    arap.deform (targets[f], sequential[f]);
+
+  std::vector<std::thread> workers;
+  for (int w = 0; w < 2; ++w)
+    workers.emplace_back ([&, w] {
+      ArapDeformation copy = arap;
+      for (std::size_t f = w; f < targets.size (); f += 2)
+        copy.deform (targets[f], parallel[f]);
+      EXPECT_EQ (copy.getFactorizationCount (), 1);
+    });
+  for (auto& worker : workers)
+    worker.join ();
+  for (std::size_t f = 0; f < targets.size (); ++f)
+    EXPECT_EQ ((parallel[f] - sequential[f]).cwiseAbs ().maxCoeff (), 0.0) << "frame " << f;
+  EXPECT_EQ (arap.getFactorizationCount (), 1);
 }
 
 TEST (ArapDeformation, ResultDoesNotDependOnEarlierCalls)

@@ -1,5 +1,6 @@
 #include <pcl/kinematics/alignment/rotation_fit.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -8,40 +9,61 @@ namespace pcl {
 namespace kinematics {
 namespace {
 
-/** Off-diagonal mass, relative to the whole, below which the Jacobi sweeps stop: the
-  * eigenvectors are then exact to about this relative accuracy, far below what the ARAP
-  * energy (second order in a rotation error) can see.
+/** A Jacobi rotation is skipped when |g_pq| <= kJacobiTolerance * max (g_pp, g_qq): the
+  * rotation fitted from the current U is then off by about that angle (with U rotated by e in
+  * the (p, q) plane, R = V U^T is off by e (s_p - s_q) / s_p ~ |g_pq| / (s_p (s_p + s_q)),
+  * whatever the gap between the singular values), far below what the ARAP energy, second
+  * order in a rotation error, can see. Near-degenerate pairs, common in one-rings (s0 ~ s1),
+  * therefore need no extra sweeps.
   */
-constexpr double kJacobiTolerance = 1e-13;
+constexpr double kJacobiTolerance = 1e-12;
+/** Off-diagonal entries below this fraction of trace (g) are rounding noise (for example in
+  * the null space of a rank-deficient covariance, where any rotation is as good).
+  */
+constexpr double kJacobiNoise = 1e-15;
 /** Cyclic Jacobi on a 3x3 symmetric matrix converges quadratically; more sweeps than this
   * only happen with non-finite input.
   */
 constexpr int kMaxJacobiSweeps = 12;
 
-/** One Jacobi rotation in the (p, q) plane that zeroes a(p, q), accumulated into u
-  * (a <- J^T a J, u <- u J; Golub & Van Loan, symmetric Schur decomposition).
+/** One Jacobi rotation in the (p, q) plane that zeroes g(p, q), accumulated into u
+  * (g <- J^T g J, u <- u J; Golub & Van Loan, symmetric Schur decomposition), unless g(p, q)
+  * is already negligible. Returns whether it rotated.
   */
-inline void
-jacobiRotate (Eigen::Matrix3d& a, Eigen::Matrix3d& u, int p, int q)
+inline bool
+jacobiRotate (Eigen::Matrix3d& g, Eigen::Matrix3d& u, int p, int q, double noise)
 {
-  const double apq = a (p, q);
-  if (apq == 0.0)
-    return;
+  const double gpq = g (p, q);
+  const double gpp = g (p, p);
+  const double gqq = g (q, q);
+  if (!(std::abs (gpq) > kJacobiTolerance * std::max (gpp, gqq) + noise))
+    return false;
   const int r = 3 - p - q;
-  const double theta = (a (q, q) - a (p, p)) / (2.0 * apq);
-  // t = tan of the rotation angle, the smaller root of t^2 + 2 theta t - 1 = 0.
-  const double t = std::abs (theta) > 1e150
-                       ? 0.5 / theta
-                       : std::copysign (1.0, theta) / (std::abs (theta) + std::sqrt (theta * theta + 1.0));
-  const double c = 1.0 / std::sqrt (t * t + 1.0);
+  // t = tan of the rotation angle, the smaller root of t^2 + 2 theta t - 1 = 0 with
+  // theta = (g_qq - g_pp) / (2 g_pq), written without overflow for tiny g_pq.
+  const double d = gqq - gpp;
+  double t, c;
+  if (std::abs (gpq) < 1e-4 * std::abs (d))
+  {
+    // Small angle (the usual case when the sweeps start from a good guess): the series of t
+    // and cos to the orders below are exact in double precision for |t| < 1e-4.
+    const double x = gpq / d;
+    t = x * (1.0 - x * x);
+    c = 1.0 - t * t * (0.5 - 0.375 * t * t);
+  }
+  else
+  {
+    t = 2.0 * gpq * std::copysign (1.0, d) / (std::abs (d) + std::sqrt (d * d + 4.0 * gpq * gpq));
+    c = 1.0 / std::sqrt (t * t + 1.0);
+  }
   const double s = t * c;
-  a (p, p) -= t * apq;
-  a (q, q) += t * apq;
-  a (p, q) = a (q, p) = 0.0;
-  const double arp = a (r, p);
-  const double arq = a (r, q);
-  a (r, p) = a (p, r) = c * arp - s * arq;
-  a (r, q) = a (q, r) = s * arp + c * arq;
+  g (p, p) = gpp - t * gpq;
+  g (q, q) = gqq + t * gpq;
+  g (p, q) = g (q, p) = 0.0;
+  const double grp = g (r, p);
+  const double grq = g (r, q);
+  g (r, p) = g (p, r) = c * grp - s * grq;
+  g (r, q) = g (q, r) = s * grp + c * grq;
   for (int i = 0; i < 3; ++i)
   {
     const double up = u (i, p);
@@ -49,6 +71,7 @@ jacobiRotate (Eigen::Matrix3d& a, Eigen::Matrix3d& u, int p, int q)
     u (i, p) = c * up - s * uq;
     u (i, q) = s * up + c * uq;
   }
+  return true;
 }
 
 /** Givens rotation of rows p and q of b that zeroes b(q, p), accumulated into v so that
@@ -107,21 +130,20 @@ computeSignedSvd3 (const Eigen::Matrix3d& a, const Eigen::Matrix3d& u_guess)
       svd.singular_values.setConstant (std::numeric_limits<double>::quiet_NaN ());
     return svd;
   }
-  const Eigen::Matrix3d m = a / scale;
+  const Eigen::Matrix3d m = a * (1.0 / scale);
 
   // Eigenvectors of m m^T = U Sigma^2 U^T, starting from the guess.
   Eigen::Matrix3d& u = svd.u;
   u = u_guess;
   Eigen::Matrix3d g = u.transpose () * (m * m.transpose ()) * u;
-  const double total = g.squaredNorm ();
+  const double noise = kJacobiNoise * g.trace ();
   for (int sweep = 0; sweep < kMaxJacobiSweeps; ++sweep)
   {
-    const double off = g (0, 1) * g (0, 1) + g (0, 2) * g (0, 2) + g (1, 2) * g (1, 2);
-    if (off <= kJacobiTolerance * kJacobiTolerance * total)
+    const bool r01 = jacobiRotate (g, u, 0, 1, noise);
+    const bool r02 = jacobiRotate (g, u, 0, 2, noise);
+    const bool r12 = jacobiRotate (g, u, 1, 2, noise);
+    if (!r01 && !r02 && !r12)
       break;
-    jacobiRotate (g, u, 0, 1);
-    jacobiRotate (g, u, 0, 2);
-    jacobiRotate (g, u, 1, 2);
   }
   Eigen::Vector3d d (g (0, 0), g (1, 1), g (2, 2));
   if (d (0) < d (1))

@@ -44,6 +44,9 @@ namespace kinematics {
   * factorize() throws. A vertex that no face uses moves to its target when constrained and
   * otherwise stays at its initial-guess position.
   *
+  * One object must not be used from two threads at once; copies share the immutable
+  * factorisation, so parallel frames each get a copy of one factored object.
+  *
   * \code
   * pcl::kinematics::ArapDeformation arap;
   * arap.setInputMesh (reference);                  // TriangleMesh::ConstPtr
@@ -73,16 +76,20 @@ public:
 
   /** \brief An empty deformation: set a mesh and constraints before deform(). */
   ArapDeformation ();
-  /** \brief Releases the factorisation. */
+  /** \brief Releases this object's share of the factorisation. */
   ~ArapDeformation ();
+  /** \brief Copies the settings and shares the (immutable) factorisation: after factorize(),
+    * one copy per thread deforms frames in parallel without factoring again.
+    */
+  ArapDeformation (const ArapDeformation& other);
+  /** \brief Copies the settings and shares the (immutable) factorisation. */
+  ArapDeformation&
+  operator= (const ArapDeformation& other);
   /** \brief Moves the settings and the factorisation. */
   ArapDeformation (ArapDeformation&& other) noexcept;
   /** \brief Moves the settings and the factorisation. */
   ArapDeformation&
   operator= (ArapDeformation&& other) noexcept;
-  ArapDeformation (const ArapDeformation&) = delete;
-  ArapDeformation&
-  operator= (const ArapDeformation&) = delete;
 
   /** \brief Sets the reference mesh (the rest shape). Invalidates the factorisation.
     * \throws KinematicsException when \a reference is null.
@@ -158,8 +165,9 @@ public:
   bool
   isFactorized () const;
 
-  /** \brief How many times the system matrix has been factored by this object (it stays at 1
-    * across any number of deform() calls with the same reference and constraint set).
+  /** \brief How many times the system matrix has been factored by this object and the one
+    * it was copied from (it stays at 1 across any number of deform() calls with the same
+    * reference and constraint set).
     */
   int
   getFactorizationCount () const { return factorization_count_; }
@@ -235,7 +243,8 @@ private:
   double
   constraintEnergy (const Vertices& positions, const Vertices& targets) const;
   void
-  solveGlobalStep (const Vertices& fixed_rhs, Vertices& positions) const;
+  solveGlobalStep (const Vertices& fixed_rhs, Vertices& positions, Vertices& rhs,
+                   Vertices& work) const;
 
   TriangleMesh::ConstPtr reference_;
   std::vector<int> constraint_indices_;
@@ -244,8 +253,8 @@ private:
   int iterations_ = 10;
   EdgeWeighting weighting_ = EdgeWeighting::Cotangent;
   int factorization_count_ = 0;
-  std::unique_ptr<Geometry> geometry_;
-  std::unique_ptr<Factor> factor_;
+  std::shared_ptr<const Geometry> geometry_;
+  std::shared_ptr<const Factor> factor_;
   std::vector<Eigen::Matrix3d> rotations_;
   std::vector<Eigen::Matrix3d> left_vectors_;
   std::vector<double> energy_history_;

@@ -28,8 +28,9 @@ struct SignedSvd3
   * Computed by cyclic Jacobi sweeps on the symmetric a * a^T (its eigenvectors are U),
   * then a Givens QR of a^T * U (= V * Sigma), as McAdams et al. (2011) do but with exact
   * rotations in double precision. \a u_guess (an orthonormal matrix, determinant +1) is a
-  * starting estimate of U: when it is close, one or two sweeps suffice. The result does not
-  * depend on the guess beyond rounding (the sweeps run to convergence).
+  * starting estimate of U: when it is close, one sweep or none suffices. The sweeps stop
+  * when V U^T is exact to about 1e-12 (relative); within (nearly) repeated singular values
+  * U and V are any valid choice and may follow the guess, V U^T does not.
   * \param[in] a the matrix
   * \param[in] u_guess a rotation close to the expected U, or the identity
   */
