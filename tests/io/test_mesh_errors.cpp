@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <ostream>
 #include <random>
 
@@ -23,8 +24,10 @@ protected:
   void
   SetUp () override
   {
-    dir_ = makeTempDir (std::string ("IoErrors_") +
-                        ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
+    // Parameterised names contain '/': keep the folder flat so that TearDown removes it all.
+    std::string name = ::testing::UnitTest::GetInstance ()->current_test_info ()->name ();
+    std::replace (name.begin (), name.end (), '/', '_');
+    dir_ = makeTempDir ("IoErrors_" + name);
   }
 
   void
