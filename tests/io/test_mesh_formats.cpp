@@ -264,6 +264,21 @@ TEST_F (ObjIo, PolygonsFaceFormsAndNegativeIndices)
   EXPECT_EQ (mesh.vertices () (4, 2), 1.0);
 }
 
+TEST_F (ObjIo, PatchesCutAlongASeamAreWeldedIntoOneSurface)
+{
+  // Two charts of a tetrahedron, each with its own copies of the seam vertices (as texture
+  // atlas exporters write them): four distinct positions in eight vertex lines.
+  writeBytes (path ("charts.obj"),
+              "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"   // chart A: faces 1-2 of the tetrahedron
+              "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n"   // chart B: the same corners again
+              "f 1 3 2\nf 1 2 4\nf 5 8 7\nf 6 7 8\n");
+  const TriangleMesh mesh = io::loadMesh (path ("charts.obj"));
+  EXPECT_EQ (mesh.vertexCount (), 4);
+  EXPECT_EQ (mesh.topology ().componentCount (), 1);
+  EXPECT_TRUE (mesh.topology ().boundaryLoops ().empty ());
+  EXPECT_EQ (mesh.topology ().eulerCharacteristic (), 2);
+}
+
 TEST_F (ObjIo, FacesMayComeBeforeTheirVertices)
 {
   writeBytes (path ("forward.obj"), "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");

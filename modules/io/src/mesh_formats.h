@@ -26,8 +26,6 @@ struct RawMesh
   std::vector<int> triangles;
   /** \brief Labels and colours where the file has them. */
   MeshAttributes attributes;
-  /** \brief True when the format always stores a triangle soup (STL): weld unconditionally. */
-  bool soup = false;
 
   /** \brief Number of vertices. */
   int
@@ -91,9 +89,6 @@ parseStl (std::string_view data);
 RawMesh
 loadRawMesh (const std::string& path, FileBuffer& buffer);
 
-/** \brief True when no vertex is used by more than one triangle corner (a triangle soup). */
-bool
-isTriangleSoup (const RawMesh& mesh);
 
 /** \brief Merges vertices with bitwise-equal coordinates (+0 and -0 being equal), keeping the
   * first occurrence's attributes, and renumbers the triangles.

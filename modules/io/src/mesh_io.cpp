@@ -66,21 +66,6 @@ supportedFormats ()
 
 }  // namespace
 
-bool
-isTriangleSoup (const RawMesh& mesh)
-{
-  if (mesh.triangles.empty ())
-    return false;
-  std::vector<char> used (static_cast<std::size_t> (mesh.vertexCount ()), 0);
-  for (int v : mesh.triangles)
-  {
-    if (used[v])
-      return false;
-    used[v] = 1;
-  }
-  return true;
-}
-
 void
 weldCoincidentVertices (RawMesh& mesh)
 {
@@ -154,8 +139,9 @@ loadRawMesh (const std::string& path, FileBuffer& buffer)
     throw KinematicsException ("the file contains no vertices: an empty mesh, or not a mesh in the " +
                                format + " format");
   }
-  if (mesh.soup || isTriangleSoup (mesh))
-    weldCoincidentVertices (mesh);
+  // Always weld: besides soups, many exporters write one vertex per texture chart, leaving the
+  // surface cut into patches along the seams (the TVMC captures come as ~40 patches).
+  weldCoincidentVertices (mesh);
   return mesh;
 }
 

@@ -73,7 +73,6 @@ parseBinaryStl (std::string_view data)
 {
   const auto count = loadLittleEndian<std::uint32_t> (data.data () + 80);
   RawMesh mesh;
-  mesh.soup = true;
   mesh.coordinates.reserve (9 * static_cast<std::size_t> (count));
   mesh.triangles.reserve (3 * static_cast<std::size_t> (count));
   for (std::uint32_t t = 0; t < count; ++t)
@@ -151,7 +150,6 @@ parseAsciiStl (std::string_view data)
     throwParseError ("", "not an STL file: it starts with 'solid' but contains binary data, and its "
                          "size does not match a binary STL");
   RawMesh mesh;
-  mesh.soup = true;
   StlCursor cursor (data);
   std::vector<int> polygon;
   bool in_solid = false;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -25,6 +26,23 @@ median (std::vector<double> values)
   return *middle;
 }
 
+TopologySignature
+signatureOf (const TriangleMesh& mesh, double minimum_area_share)
+{
+  const MeshTopology& topology = mesh.topology ();
+  std::vector<double> area (topology.componentCount (), 0.0);
+  for (int v = 0; v < mesh.vertexCount (); ++v)
+    area[topology.componentOf ()[v]] += mesh.vertexAreas ()[v];
+  TopologySignature signature;
+  for (int c = 0; c < topology.componentCount (); ++c)
+    if (area[c] >= minimum_area_share * mesh.area ())
+    {
+      ++signature.components;
+      signature.genus += topology.componentGenus ()[c];
+    }
+  return signature;
+}
+
 }  // namespace
 
 void
@@ -34,9 +52,10 @@ TopologySegmenter::validateSettings () const
     throw KinematicsException ("topology segmentation of an empty sequence");
   if (bins_ < 2)
     throw KinematicsException ("the mu histogram needs at least 2 bins, got " + std::to_string (bins_));
-  if (minimum_drop_ < 0.0 || drop_ratio_ < 1.0 || baseline_window_ < 1)
-    throw KinematicsException ("invalid cut rule: minimum drop must be >= 0, drop ratio >= 1 "
-                               "and baseline window >= 1");
+  if (minimum_drop_ < 0.0 || drop_ratio_ < 1.0 || baseline_window_ < 1 ||
+      minimum_component_area_ < 0.0 || minimum_component_area_ > 1.0)
+    throw KinematicsException ("invalid cut rule: minimum drop must be >= 0, drop ratio >= 1, "
+                               "baseline window >= 1 and minimum component area in [0, 1]");
   for (int f = 0; f < sequence_->size (); ++f)
     if ((*sequence_)[f].empty () || (*sequence_)[f].faceCount () == 0)
       throw KinematicsException ("the mesh has no vertices or no faces", sequence_->source (f), f);
@@ -98,7 +117,7 @@ TopologySegmenter::computeFrameHistograms ()
 }
 
 std::vector<int>
-TopologySegmenter::findCuts () const
+TopologySegmenter::findMuCuts () const
 {
   const int pairs = static_cast<int> (correlations_.size ());
   std::vector<double> drop (pairs);
@@ -129,6 +148,16 @@ TopologySegmenter::findCuts () const
   return cuts;
 }
 
+std::vector<int>
+TopologySegmenter::findSignatureCuts () const
+{
+  std::vector<int> cuts;
+  for (std::size_t f = 1; f < signatures_.size (); ++f)
+    if (!(signatures_[f] == signatures_[f - 1]))
+      cuts.push_back (static_cast<int> (f));
+  return cuts;
+}
+
 void
 TopologySegmenter::segment (std::vector<Interval>& intervals)
 {
@@ -137,10 +166,26 @@ TopologySegmenter::segment (std::vector<Interval>& intervals)
   correlations_.resize (sequence_->size () - 1);
   for (int t = 0; t + 1 < sequence_->size (); ++t)
     correlations_[t] = histogramCorrelation (histograms_[t], histograms_[t + 1]);
+  signatures_.clear ();
+  for (const TriangleMesh& frame : sequence_->frames ())
+    signatures_.push_back (signatureOf (frame, minimum_component_area_));
 
+  // The signature is exact where it fires; a mu spike within two frames of it is the same
+  // event seen through mu, and is not cut again.
+  std::vector<int> cuts = use_signature_ ? findSignatureCuts () : std::vector<int> ();
+  const std::size_t signature_cuts = cuts.size ();
+  for (int mu_cut : findMuCuts ())
+  {
+    const bool same_event = std::any_of (cuts.begin (), cuts.begin () + signature_cuts, [&] (int cut) {
+      return std::abs (cut - mu_cut) <= kSuppressionRadius;
+    });
+    if (!same_event)
+      cuts.push_back (mu_cut);
+  }
+  std::sort (cuts.begin (), cuts.end ());
   intervals_.clear ();
   int begin = 0;
-  for (int cut : findCuts ())
+  for (int cut : cuts)
   {
     intervals_.push_back ({begin, cut - 1});
     begin = cut;

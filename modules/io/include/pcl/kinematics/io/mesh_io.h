@@ -24,9 +24,9 @@ struct MeshAttributes
   * .stl (ASCII and binary; binary when the size is exactly 84 + 50 * triangle count).
   *
   * Polygons with more than three corners are fanned into triangles around their first
-  * corner. A triangle soup -- every STL file, and any other file in which no vertex is used by
-  * two face corners -- is welded: vertices with bitwise-equal coordinates become one (exact
-  * welding, no tolerance, so nearly-equal vertices stay apart). Vertices that no face uses are
+  * corner. Vertices with bitwise-equal coordinates become one: that welds triangle soups (every
+  * STL file) and surfaces that an exporter cut into patches along texture seams; it is exact
+  * welding, no tolerance, so nearly-equal vertices stay apart. Vertices that no face uses are
   * kept; a file without faces gives a mesh without faces (a point set). The file is read whole
   * into memory and parsed there (std::from_chars: exact and locale-independent).
   * \param[in] path the file

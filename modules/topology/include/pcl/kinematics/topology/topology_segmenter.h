@@ -13,19 +13,43 @@
 namespace pcl {
 namespace kinematics {
 
+/** \brief The global topology of one frame, counting only components that matter. */
+struct TopologySignature
+{
+  /** \brief Connected components with at least the minimum area share. */
+  int components = 0;
+  /** \brief Sum of the genus of those components (holes, i.e. boundary loops, do not count). */
+  int genus = 0;
+
+  /** \brief Signatures are equal when both counts are. */
+  friend bool
+  operator== (const TopologySignature& a, const TopologySignature& b)
+  {
+    return a.components == b.components && a.genus == b.genus;
+  }
+};
+
 /** \brief Step I (paper section 4): cuts a mesh sequence into intervals of unchanged global
   * surface topology.
   *
   * For every frame it evaluates mu (Eq. 1) and its normalised histogram, correlates the
   * histograms of consecutive frames (Eq. 2), and cuts where the correlation drops sharply.
   *
-  * The cut rule. Let d(t) = 1 - C(H(t), H(t+1)). Local deformation keeps d small and smooth;
+  * The mu rule. Let d(t) = 1 - C(H(t), H(t+1)). Local deformation keeps d small and smooth;
   * a topology change makes one isolated spike. A new interval starts at t+1 when
   *  - d(t) > getMinimumDrop () (an absolute floor: tiny drops are never topology), and
   *  - d(t) > getDropRatio () x the median of d over getBaselineWindow () frames on each side
   *    (the spike stands out of the sequence's own motion and noise level), and
-  *  - d(t) is the largest d within that window among the candidates (one cut per spike).
-  * doc/topology.md shows the correlation series this was chosen on.
+  *  - d(t) is the largest candidate within 2 frames (one cut per spike).
+  *
+  * The signature rule (beyond the paper, on by default). A hand that touches the body adds a
+  * handle through which few shortest paths run: on our synthetic contact sequences it lowers
+  * the correlation by 0.01-0.05 only, inside the frame-to-frame noise of the sampled mu
+  * (doc/topology.md). The frame's own topology tells it exactly: a new interval also starts
+  * where the TopologySignature (components above getMinimumComponentArea () of the surface,
+  * and their total genus) differs from the previous frame's. Specks below the area share and
+  * holes (boundary loops) are left out, so the reconstruction glitches that the paper's mu is
+  * meant to ignore are ignored here too.
   *
   * \code
   * pcl::kinematics::TopologySegmenter segmenter;
@@ -90,6 +114,24 @@ public:
   int
   getBaselineWindow () const { return baseline_window_; }
 
+  /** \brief Whether a change of TopologySignature cuts too (default true). */
+  void
+  setUseTopologySignature (bool use) { use_signature_ = use; }
+
+  /** \brief Whether a change of TopologySignature cuts too. */
+  bool
+  getUseTopologySignature () const { return use_signature_; }
+
+  /** \brief Smallest share of a frame's area that a component needs to count in its
+    * TopologySignature (default 0.01).
+    */
+  void
+  setMinimumComponentArea (double share) { minimum_component_area_ = share; }
+
+  /** \brief Smallest share of a frame's area that a component needs to count. */
+  double
+  getMinimumComponentArea () const { return minimum_component_area_; }
+
   /** \brief Worker threads over frames (default 0: all hardware threads). */
   void
   setThreads (int threads) { threads_ = threads; }
@@ -122,6 +164,10 @@ public:
   const std::vector<Eigen::VectorXd>&
   getMu () const { return mu_; }
 
+  /** \brief The TopologySignature of every frame, after segment(). */
+  const std::vector<TopologySignature>&
+  getSignatures () const { return signatures_; }
+
   /** \brief Frames at which segment() started a new interval (all but the first interval). */
   std::vector<int>
   getCutFrames () const;
@@ -132,7 +178,9 @@ private:
   void
   computeFrameHistograms ();
   std::vector<int>
-  findCuts () const;
+  findMuCuts () const;
+  std::vector<int>
+  findSignatureCuts () const;
 
   MeshSequence::ConstPtr sequence_;
   int bins_ = 100;
@@ -140,12 +188,15 @@ private:
   double minimum_drop_ = 0.1;
   double drop_ratio_ = 5.0;
   int baseline_window_ = 10;
+  bool use_signature_ = true;
+  double minimum_component_area_ = 0.01;
   int threads_ = 0;
   ProgressCallback progress_;
 
   std::vector<double> correlations_;
   std::vector<Eigen::VectorXd> histograms_;
   std::vector<Eigen::VectorXd> mu_;
+  std::vector<TopologySignature> signatures_;
   std::vector<Interval> intervals_;
 };
 

@@ -1,0 +1,226 @@
+// kinematic_estimate: a mesh sequence in, its kinematic structure out (Steps I-III of
+// Mukasa et al. 2014). Stages implemented so far: load, topology (Step I).
+#include "run_report.h"
+
+#include <app_main.h>
+#include <progress_bar.h>
+
+#include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/io/sequence_io.h>
+#include <pcl/kinematics/synthetic/articulated_body_generator.h>
+#include <pcl/kinematics/topology/topology_segmenter.h>
+
+#include <filesystem>
+#include <map>
+#include <thread>
+
+using namespace pcl::kinematics;
+
+namespace {
+
+/** The built-in input when --input is not given: a synthetic human whose hand touches its
+  * body for a while (so Step I has topology changes to find). */
+constexpr const char* kDemoPreset = "human";
+constexpr int kDemoFrames = 40;
+constexpr int kDemoSeed = 1;
+
+struct Options
+{
+  std::string input;
+  std::string output;
+  std::string stop_after = "topology";
+  int threads = 0;
+  bool quiet = false;
+  // Step I
+  int bins = 100;
+  std::string mu_method = "sampled";
+  int mu_samples = 64;
+  std::string geodesic = "dijkstra";
+  std::string mu_weighting = "area";
+  double minimum_drop = TopologySegmenter ().getMinimumDrop ();
+  double drop_ratio = TopologySegmenter ().getDropRatio ();
+  int baseline_window = TopologySegmenter ().getBaselineWindow ();
+  bool topology_signature = TopologySegmenter ().getUseTopologySignature ();
+};
+
+const std::map<std::string, MuMethod> kMuMethods = {{"sampled", MuMethod::Sampled}, {"exact", MuMethod::Exact}};
+const std::map<std::string, GeodesicMethod> kGeodesicMethods = {
+    {"dijkstra", GeodesicMethod::Dijkstra}, {"fmm", GeodesicMethod::FastMarching}};
+const std::map<std::string, MuWeighting> kWeightings = {{"area", MuWeighting::Area}, {"vertex", MuWeighting::Vertex}};
+
+MeshSequence::ConstPtr
+loadInput (const Options& options, apps::ProgressBar& bar, apps::RunReport& report)
+{
+  if (!options.input.empty ())
+  {
+    report.beginStage ("load");
+    auto sequence = std::make_shared<MeshSequence> (io::loadMeshSequence (options.input, bar.callback ()));
+    report.json ()["input"] = options.input;
+    return sequence;
+  }
+  report.beginStage ("generate");
+  synthetic::ArticulatedBodyGenerator generator;
+  generator.setPreset (kDemoPreset);
+  generator.setFrameCount (kDemoFrames);
+  generator.setSeed (kDemoSeed);
+  generator.setContact (true);
+  generator.setThreads (options.threads > 0 ? options.threads
+                                            : static_cast<int> (std::max (1u, std::thread::hardware_concurrency ())));
+  generator.setProgressCallback (bar.callback ());
+  synthetic::SyntheticSequence demo;
+  generator.generate (demo);
+  report.json ()["input"] = std::string ("synthetic:") + kDemoPreset + ",frames=" +
+                            std::to_string (kDemoFrames) + ",seed=" + std::to_string (kDemoSeed) + ",contact";
+  report.json ()["ground_truth_topology_changes"] = demo.ground_truth.topology_changes;
+  return std::make_shared<MeshSequence> (std::move (demo.frames));
+}
+
+void
+describeSequence (const MeshSequence& sequence, apps::RunReport& report)
+{
+  nlohmann::json vertex_counts = nlohmann::json::array ();
+  for (int f = 0; f < sequence.size (); ++f)
+  {
+    const TriangleMesh& mesh = sequence[f];
+    vertex_counts.push_back (mesh.vertexCount ());
+    const MeshTopology& topology = mesh.topology ();
+    const MeshDiagnostics& diagnostics = topology.diagnostics ();
+    const std::string where = "frame " + std::to_string (f) + " (" + sequence.source (f) + "): ";
+    if (topology.componentCount () > 1)
+      report.warn (where + std::to_string (topology.componentCount ()) +
+                   " connected components; mu is computed per component");
+    if (diagnostics.non_manifold_edges > 0)
+      report.warn (where + std::to_string (diagnostics.non_manifold_edges) + " non-manifold edges");
+    if (!diagnostics.degenerate_faces.empty () || !diagnostics.duplicate_faces.empty ())
+      report.warn (where + std::to_string (diagnostics.degenerate_faces.size ()) + " degenerate and " +
+                   std::to_string (diagnostics.duplicate_faces.size ()) + " duplicate faces ignored");
+  }
+  report.json ()["frame_count"] = sequence.size ();
+  report.json ()["vertex_counts"] = vertex_counts;
+  report.json ()["shares_connectivity"] = sequence.sharesConnectivity ();
+  if (sequence.size () == 1)
+    report.warn ("the sequence has one frame only: no motion to estimate a structure from");
+}
+
+std::vector<Interval>
+runTopology (const MeshSequence::ConstPtr& sequence, const Options& options, apps::ProgressBar& bar,
+             apps::RunReport& report)
+{
+  report.beginStage ("topology");
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequence);
+  segmenter.setHistogramBins (options.bins);
+  MuFunction mu_function;
+  mu_function.setMethod (kMuMethods.at (options.mu_method));
+  mu_function.setSampleCount (options.mu_samples);
+  mu_function.setGeodesicMethod (kGeodesicMethods.at (options.geodesic));
+  mu_function.setWeighting (kWeightings.at (options.mu_weighting));
+  segmenter.setMuFunction (mu_function);
+  segmenter.setMinimumDrop (options.minimum_drop);
+  segmenter.setDropRatio (options.drop_ratio);
+  segmenter.setBaselineWindow (options.baseline_window);
+  segmenter.setUseTopologySignature (options.topology_signature);
+  segmenter.setThreads (options.threads);
+  segmenter.setProgressCallback (bar.callback ());
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+
+  nlohmann::json& json = report.json ();
+  json["parameters"]["topology"] = {
+      {"histogram_bins", options.bins},       {"mu_method", options.mu_method},
+      {"mu_samples", options.mu_samples},     {"geodesic", options.geodesic},
+      {"mu_weighting", options.mu_weighting}, {"minimum_drop", options.minimum_drop},
+      {"drop_ratio", options.drop_ratio},     {"baseline_window", options.baseline_window},
+      {"topology_signature", options.topology_signature}};
+  json["intervals"] = nlohmann::json::array ();
+  for (const Interval& interval : intervals)
+    json["intervals"].push_back ({interval.begin, interval.end});
+  json["correlations"] = segmenter.getCorrelations ();
+  json["cut_frames"] = segmenter.getCutFrames ();
+  nlohmann::json signatures = nlohmann::json::array ();
+  for (const TopologySignature& signature : segmenter.getSignatures ())
+    signatures.push_back ({{"components", signature.components}, {"genus", signature.genus}});
+  json["topology_signatures"] = signatures;
+  return intervals;
+}
+
+int
+run (const Options& options)
+{
+  apps::ProgressBar bar (!options.quiet);
+  apps::RunReport report;
+  report.json ()["parameters"]["threads"] = options.threads;
+
+  const MeshSequence::ConstPtr sequence = loadInput (options, bar, report);
+  describeSequence (*sequence, report);
+  runTopology (sequence, options, bar, report);
+  bar.finish ();
+
+  std::filesystem::create_directories (options.output);
+  const std::string report_path = (std::filesystem::path (options.output) / "report.json").string ();
+  report.write (report_path);
+  if (!options.quiet)
+    std::fprintf (stderr, "wrote %s\n", report_path.c_str ());
+  return 0;
+}
+
+}  // namespace
+
+int
+main (int argc, char** argv)
+{
+  Options options;
+  CLI::App app ("Estimates the kinematic structure (joint tree, joint positions per frame, bone "
+                "lengths) of a moving body from a sequence of surface meshes.",
+                "kinematic_estimate");
+  app.add_option ("-i,--input", options.input,
+                  "The mesh sequence: a folder, a glob such as 'capture/*.ply', or one file "
+                  "(PLY, OBJ, OFF, STL; frames ordered by the number in the name). Without it, "
+                  "a built-in synthetic human (40 frames, seed 1, a hand touching the body)");
+  app.add_option ("-o,--output", options.output, "Folder for report.json and the results")->required ();
+  app.add_option ("--stop-after", options.stop_after, "Last stage to run")
+      ->check (CLI::IsMember ({"topology"}))
+      ->capture_default_str ();
+  app.add_option ("--threads", options.threads, "Worker threads (0: all cores)")
+      ->check (CLI::NonNegativeNumber)
+      ->capture_default_str ();
+  app.add_flag ("-q,--quiet", options.quiet, "No progress on stderr");
+  auto* step1 = "Step I (topology)";
+  app.add_option ("--bins", options.bins, "Bins of the mu histogram (Eq. 2)")
+      ->check (CLI::Range (2, 100000))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--mu", options.mu_method, "mu evaluation: sampled (Hilaga et al.) or exact (Eq. 1)")
+      ->check (CLI::IsMember ({"sampled", "exact"}))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--mu-samples", options.mu_samples, "Base vertices of the sampled mu")
+      ->check (CLI::Range (1, 1000000))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--geodesic", options.geodesic, "Geodesic distances: dijkstra or fmm (fast marching)")
+      ->check (CLI::IsMember ({"dijkstra", "fmm"}))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--mu-weighting", options.mu_weighting, "Weight of each vertex in mu: area or vertex")
+      ->check (CLI::IsMember ({"area", "vertex"}))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--min-drop", options.minimum_drop, "Smallest 1 - C(H(t), H(t+1)) that can cut")
+      ->check (CLI::Range (0.0, 2.0))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--drop-ratio", options.drop_ratio, "A cut's drop must exceed this many local medians")
+      ->check (CLI::Range (1.0, 1e9))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--baseline-window", options.baseline_window, "Frames each side forming the local median")
+      ->check (CLI::Range (1, 100000))
+      ->capture_default_str ()
+      ->group (step1);
+  app.add_option ("--topology-signature", options.topology_signature,
+                  "Also cut where a frame's components or genus change (beyond the paper)")
+      ->capture_default_str ()
+      ->group (step1);
+  return apps::runApp (app, argc, argv, [&] { return run (options); });
+}
