@@ -150,6 +150,49 @@ TEST (RotationFit, ZeroCovarianceGivesTheIdentity)
   EXPECT_TRUE (fitRotation (Eigen::Matrix3d::Zero ()).isIdentity (0.0));
 }
 
+TEST (RotationFit, NewtonRefinementReachesTheSvdOptimumOrSaysNo)
+{
+  std::mt19937 rng (99);
+  std::uniform_real_distribution<double> uniform (-1.0, 1.0);
+  std::uniform_real_distribution<double> angle (0.0, M_PI);
+  int near_successes = 0, near_trials = 0;
+  for (int trial = 0; trial < 3000; ++trial)
+  {
+    Eigen::Matrix3d a;
+    for (int i = 0; i < 9; ++i)
+      a.data ()[i] = uniform (rng);
+    if (trial % 3 == 1)
+      a = (a * a.transpose ()).eval () * randomRotation (rng).transpose ();  // nearly rigid
+    if (trial % 3 == 2)
+      a.col (2) = 0.5 * a.col (0) + 0.25 * a.col (1);  // rank 2: still a unique maximum
+    const Eigen::Matrix3d best = fitRotation (a);
+    // Guesses from a few degrees away up to anywhere on SO(3).
+    const bool near = trial % 2 == 0;
+    Eigen::Vector3d axis (uniform (rng), uniform (rng), uniform (rng));
+    const double off = near ? 0.1 * angle (rng) : angle (rng);
+    Eigen::Matrix3d r = Eigen::AngleAxisd (off, axis.normalized ()).toRotationMatrix () * best;
+    const bool ok = refineRotation (a, r);
+    if (ok)
+    {
+      EXPECT_LT ((r - best).norm (), 1e-9) << trial;
+      EXPECT_LT ((r * r.transpose () - Eigen::Matrix3d::Identity ()).norm (), 1e-12);
+      EXPECT_NEAR (r.determinant (), 1.0, 1e-12);
+    }
+    if (near)
+    {
+      ++near_trials;
+      near_successes += ok;
+    }
+  }
+  // From within 18 degrees it nearly always converges (it may decline ill-conditioned cases).
+  EXPECT_GT (near_successes, 0.9 * near_trials);
+
+  // A rank-one covariance has no unique maximum: refinement declines.
+  const Eigen::Matrix3d rank_one = Eigen::Vector3d (1, 2, 3) * Eigen::Vector3d (0, 1, -1).transpose ();
+  Eigen::Matrix3d r = Eigen::Matrix3d::Identity ();
+  EXPECT_FALSE (refineRotation (rank_one, r));
+}
+
 // --- ARAP ---------------------------------------------------------------------------------
 
 TEST (ArapDeformation, AllVerticesOnARigidCopyRecoverTheMotion)

@@ -426,7 +426,7 @@ ArapDeformation::deform (const Vertices& targets, Vertices& output, const Vertic
   for (int iteration = 0; iteration < iterations_; ++iteration)
   {
     // The local step also yields E(p^k, R^k) of the previous iteration for free.
-    const double arap = fitRotations (positions, rotations_, left_vectors_);
+    const double arap = fitRotations (positions, rotations_, left_vectors_, iteration > 0);
     if (iteration > 0)
       energy_history_.push_back (arap + constraintEnergy (positions, targets));
     solveGlobalStep (fixed_rhs, positions, rhs, work);
@@ -437,7 +437,7 @@ ArapDeformation::deform (const Vertices& targets, Vertices& output, const Vertic
 
 double
 ArapDeformation::fitRotations (const Vertices& positions, std::vector<Eigen::Matrix3d>& rotations,
-                               std::vector<Eigen::Matrix3d>& left_vectors) const
+                               std::vector<Eigen::Matrix3d>& left_vectors, bool refine) const
 {
   const Geometry& s = *geometry_;
   const int n = static_cast<int> (positions.rows ());
@@ -458,7 +458,10 @@ ArapDeformation::fitRotations (const Vertices& positions, std::vector<Eigen::Mat
       vertex_energy += w * (deformed - old_rotation * e).squaredNorm ();
     }
     energy += 0.5 * vertex_energy;
-    // R_i = V_i U_i^T with the reflection fix (implicit in the signed SVD).
+    // R_i = V_i U_i^T with the reflection fix (implicit in the signed SVD). Later iterations
+    // change S_i little: Newton steps from the previous R_i reach the same maximiser faster.
+    if (refine && refineRotation (covariance, rotations[i]))
+      continue;
     const SignedSvd3 svd = computeSignedSvd3 (covariance, left_vectors[i]);
     left_vectors[i] = svd.u;
     rotations[i].noalias () = svd.v * svd.u.transpose ();
@@ -523,7 +526,7 @@ ArapDeformation::computeEnergy (const Vertices& positions, const Vertices& targe
                                "reference vertex");
   std::vector<Eigen::Matrix3d> rotations (positions.rows (), Eigen::Matrix3d::Identity ());
   std::vector<Eigen::Matrix3d> left_vectors = geometry.rest_left_vectors;
-  fitRotations (positions, rotations, left_vectors);
+  fitRotations (positions, rotations, left_vectors, false);
   return arapEnergy (positions, rotations) + constraintEnergy (positions, targets);
 }
 

@@ -171,5 +171,55 @@ fitRotation (const Eigen::Matrix3d& covariance, const Eigen::Matrix3d& u_guess)
   return svd.v * svd.u.transpose ();
 }
 
+bool
+refineRotation (const Eigen::Matrix3d& covariance, Eigen::Matrix3d& rotation)
+{
+  // Left perturbations R = cay (w) R_c: with M = R_c S, trace (R S) ~ trace (M) + g.w
+  // - w^T H w / 2, g = axial part of M - M^T, H = trace (M) I - sym (M); Newton: w = H^-1 g.
+  constexpr int kMaxNewtonSteps = 6;
+  constexpr double kConvergedStep = 1e-10;  // rad, predicted error after the last step
+  for (int step = 0; step < kMaxNewtonSteps; ++step)
+  {
+    const Eigen::Matrix3d m = rotation * covariance;
+    const Eigen::Vector3d g (m (1, 2) - m (2, 1), m (2, 0) - m (0, 2), m (0, 1) - m (1, 0));
+    const double trace = m.trace ();
+    const double h00 = trace - m (0, 0), h11 = trace - m (1, 1), h22 = trace - m (2, 2);
+    const double h01 = -0.5 * (m (0, 1) + m (1, 0));
+    const double h02 = -0.5 * (m (0, 2) + m (2, 0));
+    const double h12 = -0.5 * (m (1, 2) + m (2, 1));
+    // Sylvester's criterion, relative to the scale so that a nearly singular H also fails.
+    const double c00 = h11 * h22 - h12 * h12;
+    const double c01 = h02 * h12 - h01 * h22;
+    const double c02 = h01 * h12 - h02 * h11;
+    const double det = h00 * c00 + h01 * c01 + h02 * c02;
+    const double size = std::abs (h00) + std::abs (h11) + std::abs (h22);
+    if (!(h00 > 0.0 && h00 * h11 - h01 * h01 > 0.0 && det > 1e-12 * size * size * size))
+      return false;
+    const double c11 = h00 * h22 - h02 * h02;
+    const double c12 = h01 * h02 - h00 * h12;
+    const double c22 = h00 * h11 - h01 * h01;
+    const double inv = 1.0 / det;
+    const Eigen::Vector3d w ((c00 * g[0] + c01 * g[1] + c02 * g[2]) * inv,
+                             (c01 * g[0] + c11 * g[1] + c12 * g[2]) * inv,
+                             (c02 * g[0] + c12 * g[1] + c22 * g[2]) * inv);
+    // Cayley map of w: exactly a rotation, equal to exp (w^) to second order.
+    const Eigen::Vector3d v = 0.5 * w;
+    Eigen::Matrix3d vhat;
+    vhat << 0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0;
+    const Eigen::Matrix3d cayley =
+        Eigen::Matrix3d::Identity () + (2.0 / (1.0 + v.squaredNorm ())) * (vhat + vhat * vhat);
+    rotation = cayley * rotation;
+    const double w2 = w.squaredNorm ();
+    if (!std::isfinite (w2))
+      return false;
+    // Quadratic convergence: the error left after this step is about |w|^2 times the ratio of
+    // the third to the second derivative, at most size^3 / det (size = trace H >= its largest
+    // eigenvalue, det / size^2 <= its smallest).
+    if (w2 * size * size * size <= kConvergedStep * det)
+      return true;
+  }
+  return false;
+}
+
 }  // namespace kinematics
 }  // namespace pcl

@@ -231,13 +231,14 @@ private:
   prepareGeometry ();
   void
   checkTargets (const Vertices& targets) const;
-  /** Local step: fits \a rotations to \a positions (Jacobi sweeps started from
-    * \a left_vectors, which are updated) and returns the ARAP part of E(positions, R) for
-    * the rotations held before the call.
+  /** Local step: fits \a rotations to \a positions and returns the ARAP part of
+    * E(positions, R) for the rotations held before the call. With \a refine, Newton steps
+    * from the held rotations come first; the signed SVD (Jacobi sweeps started from
+    * \a left_vectors, which are updated) does the rest.
     */
   double
   fitRotations (const Vertices& positions, std::vector<Eigen::Matrix3d>& rotations,
-                std::vector<Eigen::Matrix3d>& left_vectors) const;
+                std::vector<Eigen::Matrix3d>& left_vectors, bool refine) const;
   double
   arapEnergy (const Vertices& positions, const std::vector<Eigen::Matrix3d>& rotations) const;
   double

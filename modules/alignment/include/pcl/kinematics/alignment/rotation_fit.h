@@ -52,5 +52,22 @@ Eigen::Matrix3d
 fitRotation (const Eigen::Matrix3d& covariance,
              const Eigen::Matrix3d& u_guess = Eigen::Matrix3d::Identity ());
 
+/** \brief Improves \a rotation in place to the rotation fitRotation (\a covariance) returns, by
+  * Newton's method on SO(3) (Cayley steps, quadratic convergence), and says whether it got
+  * there.
+  *
+  * Meant for iterations where the covariance changes little (the ARAP local step after the
+  * first iteration): from a guess within a few degrees it needs two or three cheap steps
+  * instead of a full SVD. It succeeds only when the Hessian of trace (R * covariance) is
+  * safely negative definite along the way, which makes the limit the unique maximum (a
+  * saddle or a rank-deficient covariance fails), and the error predicted after the last
+  * step is below 1e-10 rad.
+  * \param[in] covariance sum_k w_k a_k b_k^T, as for fitRotation
+  * \param[in,out] rotation the guess; on success the maximiser, otherwise unspecified
+  * \return true on success; on false call fitRotation instead
+  */
+bool
+refineRotation (const Eigen::Matrix3d& covariance, Eigen::Matrix3d& rotation);
+
 }  // namespace kinematics
 }  // namespace pcl
