@@ -11,3 +11,16 @@ if(PCL_KINEMATICS_CHOLMOD_INCLUDE_DIR AND PCL_KINEMATICS_CHOLMOD_LIBRARY)
   target_link_libraries(bench_alignment PRIVATE ${PCL_KINEMATICS_CHOLMOD_LIBRARY})
   target_compile_definitions(bench_alignment PRIVATE PCL_KINEMATICS_BENCH_CHOLMOD)
 endif()
+
+# Optional: ARAP side by side with CGAL's Surface_mesh_deformation (Debian libcgal-dev, not in
+# scripts/setup.sh). CGAL is GPL: it is used by this separate benchmark program only and never
+# linked into a library. Built only where CGAL is installed.
+find_package(CGAL QUIET)
+if(CGAL_FOUND)
+  include(CGAL_Eigen3_support)
+  if(TARGET CGAL::Eigen3_support)
+    pcl_kinematics_add_benchmark(alignment_cgal
+      SOURCES bench_alignment_cgal.cpp
+      LIBS pcl_kinematics::alignment pcl_kinematics::synthetic CGAL::CGAL CGAL::Eigen3_support)
+  endif()
+endif()
