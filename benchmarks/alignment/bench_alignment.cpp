@@ -127,10 +127,12 @@ sphereTargets (const TriangleMesh& mesh, double noise)
   for (int v = 0; v < mesh.vertexCount (); ++v)
   {
     const Eigen::Vector3d p = mesh.vertex (v);
-    const Eigen::Matrix3d twist = Eigen::AngleAxisd (0.6 * p.z (), Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
+    const Eigen::Matrix3d twist
+        = Eigen::AngleAxisd (0.6 * p.z (), Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
     Eigen::Vector3d q = twist * p;
     q.x () *= 1.0 + 0.15 * p.z ();
-    q += Eigen::Vector3d (0.2, 0.0, 0.1) + Eigen::Vector3d (normal (rng), normal (rng), normal (rng));
+    q += Eigen::Vector3d (0.2, 0.0, 0.1)
+         + Eigen::Vector3d (normal (rng), normal (rng), normal (rng));
     t.row (v) = q.transpose ();
   }
   return t;
@@ -259,7 +261,8 @@ BM_RotationFits (benchmark::State& state)
     Eigen::Matrix3d rest = Eigen::Matrix3d::Zero (), s = Eigen::Matrix3d::Zero ();
     for (int k = offsets[i]; k < offsets[i + 1]; ++k)
     {
-      const Eigen::Vector3d e = (mesh.vertices ().row (i) - mesh.vertices ().row (neighbors[k])).transpose ();
+      const Eigen::Vector3d e
+          = (mesh.vertices ().row (i) - mesh.vertices ().row (neighbors[k])).transpose ();
       const Eigen::Vector3d d = (targets.row (i) - targets.row (neighbors[k])).transpose ();
       s += e * d.transpose ();
       rest += e * e.transpose ();
@@ -389,12 +392,14 @@ BENCHMARK (BM_SolverCholmodSupernodalLLT)
   * depends on. The target frame is the mesh jittered by 1% of its size.
   */
 GeodesicCoordinates
-distanceCoordinates (const Vertices& points, const std::vector<int>& anchors, const Vertices& anchor_points)
+distanceCoordinates (const Vertices& points, const std::vector<int>& anchors,
+                     const Vertices& anchor_points)
 {
   GeodesicCoordinates c (points.rows (), static_cast<Eigen::Index> (anchors.size ()));
   for (Eigen::Index v = 0; v < points.rows (); ++v)
     for (std::size_t l = 0; l < anchors.size (); ++l)
-      c (v, static_cast<Eigen::Index> (l)) = (points.row (v) - anchor_points.row (anchors[l])).norm ();
+      c (v, static_cast<Eigen::Index> (l))
+          = (points.row (v) - anchor_points.row (anchors[l])).norm ();
   return c;
 }
 
@@ -463,7 +468,8 @@ coordinateCase (int kind, int leaves)
 void
 BM_CorrespondenceFrame (benchmark::State& state)
 {
-  const CoordinateCase& c = coordinateCase (static_cast<int> (state.range (0)), static_cast<int> (state.range (1)));
+  const CoordinateCase& c
+      = coordinateCase (static_cast<int> (state.range (0)), static_cast<int> (state.range (1)));
   GeodesicCorrespondence correspondence;
   correspondence.setInputSource (c.source);
   Eigen::VectorXi indices;
@@ -475,9 +481,10 @@ BM_CorrespondenceFrame (benchmark::State& state)
     benchmark::DoNotOptimize (indices.data ());
   }
   state.SetLabel (std::string (state.range (0) == 0 ? (craneFrame (0) ? "crane" : "icosphere5")
-                                                     : "uniform random") +
-                  ", " + std::to_string (c.source.rows ()) + " x " + std::to_string (c.target.rows ()) +
-                  ", L = " + std::to_string (state.range (1)));
+                                                    : "uniform random")
+                  + ", " + std::to_string (c.source.rows ()) + " x "
+                  + std::to_string (c.target.rows ())
+                  + ", L = " + std::to_string (state.range (1)));
 }
 BENCHMARK (BM_CorrespondenceFrame)
     ->ArgsProduct ({{0, 1}, {5, 6, 7, 8}})

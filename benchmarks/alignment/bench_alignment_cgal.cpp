@@ -36,7 +36,8 @@ namespace {
 
 using Kernel = CGAL::Simple_cartesian<double>;
 using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
-using CgalDeformation = CGAL::Surface_mesh_deformation<CgalMesh, CGAL::Default, CGAL::Default, CGAL::ORIGINAL_ARAP>;
+using CgalDeformation
+    = CGAL::Surface_mesh_deformation<CgalMesh, CGAL::Default, CGAL::Default, CGAL::ORIGINAL_ARAP>;
 constexpr int kIterations = 10;
 
 /** A minimal OBJ reader (v and f lines), as in bench_alignment. */
@@ -104,7 +105,8 @@ scenario (int which)
   else
   {
     const char* env = std::getenv ("PCL_KINEMATICS_DATA_DIR");
-    s->mesh = readObj (std::filesystem::path (env ? env : PCL_KINEMATICS_DATA_DIR) / "crane" / "mesh_0000.obj");
+    s->mesh = readObj (std::filesystem::path (env ? env : PCL_KINEMATICS_DATA_DIR) / "crane"
+                       / "mesh_0000.obj");
     s->name = "crane0";
   }
   if (!s->mesh)
@@ -135,8 +137,10 @@ scenario (int which)
   for (std::size_t k = 0; k < s->handles.size (); ++k)
   {
     const Eigen::RowVector3d q = p.row (s->handles[k]);
-    s->targets.row (static_cast<Eigen::Index> (k)) =
-        k < moved.size () ? Eigen::RowVector3d ((q - centre) * rotation.transpose () + centre + shift) : q;
+    s->targets.row (static_cast<Eigen::Index> (k))
+        = k < moved.size ()
+              ? Eigen::RowVector3d ((q - centre) * rotation.transpose () + centre + shift)
+              : q;
   }
   return (cache[which] = std::move (s)).get ();
 }
@@ -147,10 +151,11 @@ toCgal (const TriangleMesh& mesh)
   CgalMesh out;
   std::vector<CgalMesh::Vertex_index> vertex;
   for (int v = 0; v < mesh.vertexCount (); ++v)
-    vertex.push_back (out.add_vertex (Kernel::Point_3 (mesh.vertices () (v, 0), mesh.vertices () (v, 1),
-                                                       mesh.vertices () (v, 2))));
+    vertex.push_back (out.add_vertex (Kernel::Point_3 (
+        mesh.vertices () (v, 0), mesh.vertices () (v, 1), mesh.vertices () (v, 2))));
   for (int f = 0; f < mesh.faceCount (); ++f)
-    out.add_face (vertex[mesh.faces () (f, 0)], vertex[mesh.faces () (f, 1)], vertex[mesh.faces () (f, 2)]);
+    out.add_face (vertex[mesh.faces () (f, 0)], vertex[mesh.faces () (f, 1)],
+                  vertex[mesh.faces () (f, 2)]);
   return out;
 }
 
@@ -183,7 +188,9 @@ setCounters (benchmark::State& state, const Scenario& s, const Vertices& result)
   state.counters["arap_energy"] = arapEnergy (s.mesh, result);
   double handle_error = 0.0;
   for (std::size_t k = 0; k < s.handles.size (); ++k)
-    handle_error = std::max (handle_error, (result.row (s.handles[k]) - s.targets.row (static_cast<Eigen::Index> (k))).norm ());
+    handle_error = std::max (
+        handle_error,
+        (result.row (s.handles[k]) - s.targets.row (static_cast<Eigen::Index> (k))).norm ());
   state.counters["handle_err_%diag"] = 100.0 * handle_error / s.mesh->boundingBoxDiagonal ();
   state.SetLabel (s.name + ", " + std::to_string (kIterations) + " iterations");
 }
@@ -285,7 +292,8 @@ BM_CgalDeform (benchmark::State& state)
     for (std::size_t k = 0; k < s->handles.size (); ++k)
     {
       const Eigen::RowVector3d t = s->targets.row (static_cast<Eigen::Index> (k));
-      deformation.set_target_position (CgalMesh::Vertex_index (s->handles[k]), Kernel::Point_3 (t[0], t[1], t[2]));
+      deformation.set_target_position (CgalMesh::Vertex_index (s->handles[k]),
+                                       Kernel::Point_3 (t[0], t[1], t[2]));
     }
     deformation.deform (kIterations, 0.0);
   }

@@ -30,7 +30,8 @@ randomRotation (std::mt19937& rng)
 }
 
 Vertices
-transformed (const Vertices& points, const Eigen::Matrix3d& rotation, const Eigen::RowVector3d& shift)
+transformed (const Vertices& points, const Eigen::Matrix3d& rotation,
+             const Eigen::RowVector3d& shift)
 {
   return (points * rotation.transpose ()).rowwise () + shift;
 }
@@ -188,7 +189,8 @@ TEST (RotationFit, NewtonRefinementReachesTheSvdOptimumOrSaysNo)
   EXPECT_GT (near_successes, 0.9 * near_trials);
 
   // A rank-one covariance has no unique maximum: refinement declines.
-  const Eigen::Matrix3d rank_one = Eigen::Vector3d (1, 2, 3) * Eigen::Vector3d (0, 1, -1).transpose ();
+  const Eigen::Matrix3d rank_one
+      = Eigen::Vector3d (1, 2, 3) * Eigen::Vector3d (0, 1, -1).transpose ();
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity ();
   EXPECT_FALSE (refineRotation (rank_one, r));
 }
@@ -235,7 +237,8 @@ TEST (ArapDeformation, AFewRigidlyMovedConstraintsCarryTheWholeMesh)
   const TriangleMesh mesh = synthetic::makeIcosphere (1.0, 3);
   // Four spread-out vertices: the two poles of the first icosahedron axis and two others.
   const std::vector<int> handles = {0, 3, 7, 9};
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd (0.6, Eigen::Vector3d (1, 2, 3).normalized ()).toRotationMatrix ();
+  const Eigen::Matrix3d rotation
+      = Eigen::AngleAxisd (0.6, Eigen::Vector3d (1, 2, 3).normalized ()).toRotationMatrix ();
   const Eigen::RowVector3d shift (0.3, 0.1, -0.2);
   const Vertices moved = transformed (mesh.vertices (), rotation, shift);
 
@@ -305,7 +308,8 @@ TEST (ArapDeformation, BendingACylinderPreservesEdgeLengthsUnlikeLinearEditing)
   const double arap_change = meanRelativeEdgeChange (mesh, output);
   const double naive_change = meanRelativeEdgeChange (mesh, naive);
   EXPECT_LT (arap_change, 1.5 * arc_change) << "ARAP " << arap_change << ", arc " << arc_change;
-  EXPECT_LT (arap_change, 0.5 * naive_change) << "ARAP " << arap_change << ", naive " << naive_change;
+  EXPECT_LT (arap_change, 0.5 * naive_change)
+      << "ARAP " << arap_change << ", naive " << naive_change;
   // The handles are met.
   EXPECT_LT ((rowsOf (output, handles) - targets).rowwise ().norm ().maxCoeff (), 0.01 * height);
 
@@ -367,7 +371,8 @@ TEST (ArapDeformation, CopiesShareTheFactorisationAndDeformInParallel)
   std::vector<Vertices> targets;
   for (int frame = 0; frame < 4; ++frame)
   {
-    const Eigen::Matrix3d r = Eigen::AngleAxisd (0.3 * frame, Eigen::Vector3d::UnitX ()).toRotationMatrix ();
+    const Eigen::Matrix3d r
+        = Eigen::AngleAxisd (0.3 * frame, Eigen::Vector3d::UnitX ()).toRotationMatrix ();
     Vertices t = transformed (mesh.vertices (), r, Eigen::RowVector3d::Zero ());
     t.col (2) *= 1.0 + 0.1 * frame;  // not rigid
     targets.push_back (t);
@@ -418,10 +423,13 @@ TEST (ArapDeformation, SeparateComponentsFollowTheirOwnConstraints)
   const int n = one.vertexCount ();
   const TriangleMesh two = concatenate (one, one, Eigen::RowVector3d (4, 0, 0));
   const Eigen::Matrix3d ra = Eigen::AngleAxisd (0.4, Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
-  const Eigen::Matrix3d rb = Eigen::AngleAxisd (-0.9, Eigen::Vector3d::UnitX ()).toRotationMatrix ();
+  const Eigen::Matrix3d rb
+      = Eigen::AngleAxisd (-0.9, Eigen::Vector3d::UnitX ()).toRotationMatrix ();
   Vertices expected (2 * n, 3);
-  expected.topRows (n) = transformed (two.vertices ().topRows (n), ra, Eigen::RowVector3d (0, 1, 0));
-  expected.bottomRows (n) = transformed (two.vertices ().bottomRows (n), rb, Eigen::RowVector3d (0, 0, 2));
+  expected.topRows (n)
+      = transformed (two.vertices ().topRows (n), ra, Eigen::RowVector3d (0, 1, 0));
+  expected.bottomRows (n)
+      = transformed (two.vertices ().bottomRows (n), rb, Eigen::RowVector3d (0, 0, 2));
 
   ArapDeformation arap;
   arap.setInputMesh (std::make_shared<TriangleMesh> (two));
@@ -507,7 +515,8 @@ TEST (ArapDeformation, ToleratesObtuseAndDegenerateTriangles)
   EXPECT_LT (weightOf (2, 6), 1e-3 * w.maxCoeff ());
   EXPECT_GT (weightOf (1, 3), 1.0);  // opposite the sharp corner at 0: cot is large
 
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd (1.0, Eigen::Vector3d::UnitY ()).toRotationMatrix ();
+  const Eigen::Matrix3d rotation
+      = Eigen::AngleAxisd (1.0, Eigen::Vector3d::UnitY ()).toRotationMatrix ();
   const Vertices moved = transformed (v, rotation, Eigen::RowVector3d (0, 1, 0));
   arap.setConstraintVertices (allVertices (*strip));
   // Near-collinear one-rings leave rotations poorly determined: slow, but it gets there.
@@ -524,7 +533,8 @@ TEST (ArapDeformation, ToleratesObtuseAndDegenerateTriangles)
   Vertices jittered = sphere.vertices ();
   for (Eigen::Index i = 0; i < jittered.rows (); ++i)
   {
-    Eigen::RowVector3d p = jittered.row (i) + Eigen::RowVector3d (normal (rng), normal (rng), normal (rng));
+    Eigen::RowVector3d p
+        = jittered.row (i) + Eigen::RowVector3d (normal (rng), normal (rng), normal (rng));
     jittered.row (i) = p.normalized ();
   }
   const auto rough = std::make_shared<TriangleMesh> (jittered, sphere.faces ());
@@ -571,5 +581,6 @@ TEST (ArapDeformation, RejectsBadInput)
   Vertices targets = Vertices::Zero (3, 3);
   targets (1, 2) = std::nan ("");
   EXPECT_THROW (arap.deform (targets, output), KinematicsException);
-  EXPECT_THROW (arap.deform (Vertices::Zero (3, 3), output, Vertices::Zero (5, 3)), KinematicsException);
+  EXPECT_THROW (arap.deform (Vertices::Zero (3, 3), output, Vertices::Zero (5, 3)),
+                KinematicsException);
 }

@@ -82,7 +82,8 @@ cotangentWeights (const TriangleMesh& mesh)
       positive_sum += weights[e];
       ++positive_count;
     }
-  const double floor = kWeightFloorRatio * (positive_count > 0 ? positive_sum / positive_count : 1.0);
+  const double floor
+      = kWeightFloorRatio * (positive_count > 0 ? positive_sum / positive_count : 1.0);
   return weights.cwiseMax (floor);
 }
 
@@ -230,8 +231,9 @@ void
 ArapDeformation::setConstraintWeight (double weight)
 {
   if (!(weight > 0.0) || !std::isfinite (weight))
-    throw KinematicsException ("ArapDeformation: the constraint weight must be positive and finite, not " +
-                               std::to_string (weight));
+    throw KinematicsException (
+        "ArapDeformation: the constraint weight must be positive and finite, not "
+        + std::to_string (weight));
   if (weight != constraint_weight_)
   {
     constraint_weight_ = weight;
@@ -431,7 +433,8 @@ ArapDeformation::deform (const Vertices& targets, Vertices& output, const Vertic
       energy_history_.push_back (arap + constraintEnergy (positions, targets));
     solveGlobalStep (fixed_rhs, positions, rhs, work);
   }
-  energy_history_.push_back (arapEnergy (positions, rotations_) + constraintEnergy (positions, targets));
+  energy_history_.push_back (arapEnergy (positions, rotations_)
+                             + constraintEnergy (positions, targets));
   output = std::move (positions);
 }
 
@@ -444,7 +447,8 @@ ArapDeformation::fitRotations (const Vertices& positions, std::vector<Eigen::Mat
   double energy = 0.0;
   for (int i = 0; i < n; ++i)
   {
-    // Sorkine & Alexa (2007), local step: S_i = sum_j w_ij e_ij e'_ij^T, and the energy of the old R_i.
+    // Sorkine & Alexa (2007), local step: S_i = sum_j w_ij e_ij e'_ij^T, and the energy of the old
+    // R_i.
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
     const Eigen::Matrix3d& old_rotation = rotations[i];
     const Eigen::RowVector3d pi = positions.row (i);
@@ -470,14 +474,16 @@ ArapDeformation::fitRotations (const Vertices& positions, std::vector<Eigen::Mat
 }
 
 double
-ArapDeformation::arapEnergy (const Vertices& positions, const std::vector<Eigen::Matrix3d>& rotations) const
+ArapDeformation::arapEnergy (const Vertices& positions,
+                             const std::vector<Eigen::Matrix3d>& rotations) const
 {
   const Geometry& s = *geometry_;
   double energy = 0.0;
   for (Eigen::Index i = 0; i < positions.rows (); ++i)
     for (int k = s.offsets[i]; k < s.offsets[i + 1]; ++k)
     {
-      const Eigen::Vector3d deformed = (positions.row (i) - positions.row (s.neighbors[k])).transpose ();
+      const Eigen::Vector3d deformed
+          = (positions.row (i) - positions.row (s.neighbors[k])).transpose ();
       energy += 0.5 * s.half_edge_weights[k] *
                 (deformed - rotations[i] * s.half_edges.row (k).transpose ()).squaredNorm ();
     }
@@ -507,7 +513,8 @@ ArapDeformation::solveGlobalStep (const Vertices& fixed_rhs, Vertices& positions
   {
     Eigen::Vector3d b = rotations_[i] * s.weighted_edge_sums.row (i).transpose ();
     for (int k = s.offsets[i]; k < s.offsets[i + 1]; ++k)
-      b.noalias () += s.half_edge_weights[k] * (rotations_[s.neighbors[k]] * s.half_edges.row (k).transpose ());
+      b.noalias () += s.half_edge_weights[k]
+                      * (rotations_[s.neighbors[k]] * s.half_edges.row (k).transpose ());
     rhs.row (i) = 0.5 * b.transpose () + fixed_rhs.row (i);
   }
   solveThreeColumns (factor_->ldlt, rhs, positions, work);
@@ -520,7 +527,8 @@ ArapDeformation::computeEnergy (const Vertices& positions, const Vertices& targe
   checkTargets (targets);
   for (const int v : constraint_indices_)
     if (v >= reference_->vertexCount ())
-      throw KinematicsException ("ArapDeformation: constraint " + vertexText (v) + " is out of range");
+      throw KinematicsException ("ArapDeformation: constraint " + vertexText (v)
+                                 + " is out of range");
   if (positions.rows () != reference_->vertexCount () || !positions.allFinite ())
     throw KinematicsException ("ArapDeformation: computeEnergy needs one finite position per "
                                "reference vertex");

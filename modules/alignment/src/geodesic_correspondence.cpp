@@ -88,8 +88,9 @@ void
 GeodesicCorrespondence::setMaxLeafSize (int size)
 {
   if (size < 1)
-    throw KinematicsException ("GeodesicCorrespondence: the k-d tree leaf size must be at least 1, not " +
-                               std::to_string (size));
+    throw KinematicsException (
+        "GeodesicCorrespondence: the k-d tree leaf size must be at least 1, not "
+        + std::to_string (size));
   max_leaf_size_ = size;
 }
 
@@ -101,14 +102,15 @@ GeodesicCorrespondence::checkInputs () const
   if (source_.cols () == 0)
     throw KinematicsException ("GeodesicCorrespondence: no source (call setInputSource first)");
   if (source_.cols () != target_.cols ())
-    throw KinematicsException ("GeodesicCorrespondence: the source has " +
-                               std::to_string (source_.cols ()) + " geodesic coordinates per vertex, the target " +
-                               std::to_string (target_.cols ()) + " (the leaf counts must agree)");
+    throw KinematicsException (
+        "GeodesicCorrespondence: the source has " + std::to_string (source_.cols ())
+        + " geodesic coordinates per vertex, the target " + std::to_string (target_.cols ())
+        + " (the leaf counts must agree)");
 }
 
 void
-GeodesicCorrespondence::determineCorrespondences (Eigen::VectorXi& indices, Eigen::VectorXd& distances,
-                                                  double max_distance)
+GeodesicCorrespondence::determineCorrespondences (Eigen::VectorXi& indices,
+                                                  Eigen::VectorXd& distances, double max_distance)
 {
   checkInputs ();
   if (!target_tree_)

@@ -21,14 +21,19 @@ namespace kinematics {
   *   + \lambda \sum_{k} c_k \| p'_k - t_k \|^2 \f]
   * (p the reference positions, w the edge weights, k over the constraint vertices with
   * per-vertex weights c_k, targets t_k, and the global constraint weight lambda). Each
-  * iteration fits every R_i by a 3x3 SVD with the reflection fix (local step), then solves
-  * (L + lambda C) p' = b(R) + lambda C t (global step). The system matrix depends only on the
-  * reference mesh, the edge weighting and the constraint set, so it is factored once (sparse
-  * LDL^T with a fill-reducing ordering) and reused for every target frame and every
-  * iteration: new targets change only the right-hand side.
+  * iteration fits every R_i to its one-ring covariance (local step: the Kabsch rotation by a
+  * signed 3x3 SVD, reflection fix included; from the second iteration on, Newton steps from
+  * the previous R_i reach the same maximiser faster and the SVD is the fallback, see
+  * rotation_fit.h), then solves (L + lambda C) p' = b(R) + lambda C t (global step). The
+  * system matrix depends only on the reference mesh, the edge weighting and the constraint
+  * set, so it is factored once (sparse LDL^T with a fill-reducing ordering) and reused for
+  * every target frame and every iteration: new targets change only the right-hand side.
   *
   * Both steps minimise E exactly over their variables, so E never increases from one
-  * iteration to the next (getEnergyHistory()).
+  * iteration to the next (getEnergyHistory()). The iteration converges linearly: with every
+  * vertex constrained (dense correspondences, as in Step II) a handful of iterations settle
+  * it, with a few handles far apart it takes hundreds; a guess close to the answer (for
+  * example the targets themselves when every vertex has one) saves iterations.
   *
   * Edge weights: with EdgeWeighting::Cotangent (the default) w_ij = (cot alpha_ij +
   * cot beta_ij) / 2 over the valid faces at the edge. Each cotangent is bounded to

@@ -103,9 +103,9 @@ public:
     * \param[in] max_distance matches farther than this are rejected (default: none)
     * \throws KinematicsException as determineCorrespondences().
     */
-  void
-  determineReciprocalCorrespondences (Eigen::VectorXi& indices, Eigen::VectorXd& distances,
-                                      double max_distance = std::numeric_limits<double>::infinity ());
+  void determineReciprocalCorrespondences (Eigen::VectorXi& indices, Eigen::VectorXd& distances,
+                                           double max_distance
+                                           = std::numeric_limits<double>::infinity ());
 
   /** \brief Number of k-d trees built over target rows so far (one per setInputTarget()
     * that was searched, however many searches followed).
