@@ -278,6 +278,56 @@ BM_RotationFits (benchmark::State& state)
 }
 BENCHMARK (BM_RotationFits)->Arg (0)->Arg (1)->Unit (benchmark::kMillisecond);
 
+/** The local step's rotation fits from the second ARAP iteration on: Newton refinement
+  * (refineRotation) from the rotation of a slightly different covariance, as consecutive
+  * iterations have (here: another noise sample of the same targets).
+  */
+void
+BM_RotationRefine (benchmark::State& state)
+{
+  const TriangleMesh& mesh = *sphere10k ();
+  const Vertices targets = sphereTargets (mesh, 0.1);
+  Vertices other = targets;
+  std::mt19937 rng (7);
+  std::normal_distribution<double> normal (0.0, 0.01 * mesh.edgeLengths ().mean ());
+  for (Eigen::Index i = 0; i < other.size (); ++i)
+    other.data ()[i] += normal (rng);
+  const auto& offsets = mesh.topology ().neighborOffsets ();
+  const auto& neighbors = mesh.topology ().neighbors ();
+  std::vector<Eigen::Matrix3d> covariances (mesh.vertexCount ()), guesses (mesh.vertexCount ());
+  for (int i = 0; i < mesh.vertexCount (); ++i)
+  {
+    Eigen::Matrix3d s = Eigen::Matrix3d::Zero (), previous = Eigen::Matrix3d::Zero ();
+    for (int k = offsets[i]; k < offsets[i + 1]; ++k)
+    {
+      const Eigen::Vector3d e =
+          (mesh.vertices ().row (i) - mesh.vertices ().row (neighbors[k])).transpose ();
+      s += e * (targets.row (i) - targets.row (neighbors[k]));
+      previous += e * (other.row (i) - other.row (neighbors[k]));
+    }
+    covariances[i] = s;
+    guesses[i] = fitRotation (previous);
+  }
+  int fallbacks = 0;
+  for (auto _ : state)
+  {
+    fallbacks = 0;
+    for (int i = 0; i < mesh.vertexCount (); ++i)
+    {
+      Eigen::Matrix3d r = guesses[i];
+      if (!refineRotation (covariances[i], r))
+      {
+        r = fitRotation (covariances[i]);
+        ++fallbacks;
+      }
+      benchmark::DoNotOptimize (r);
+    }
+  }
+  state.SetItemsProcessed (state.iterations () * mesh.vertexCount ());
+  state.counters["svd_fallbacks"] = fallbacks;
+}
+BENCHMARK (BM_RotationRefine)->Unit (benchmark::kMillisecond);
+
 /** Eigen's JacobiSVD with the reflection fix, for comparison with BM_RotationFits. */
 void
 BM_RotationFitsEigenJacobiSvd (benchmark::State& state)

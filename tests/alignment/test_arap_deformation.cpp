@@ -559,6 +559,7 @@ TEST (ArapDeformation, RejectsBadInput)
   Vertices output;
   EXPECT_THROW (arap.factorize (), KinematicsException);  // no mesh
   EXPECT_THROW (arap.setInputMesh (nullptr), KinematicsException);
+  EXPECT_THROW (arap.setInputMesh (std::make_shared<TriangleMesh> ()), KinematicsException);
   arap.setInputMesh (mesh);
   EXPECT_THROW (arap.setConstraintVertices ({1, 2, 1}), KinematicsException);
   EXPECT_THROW (arap.setConstraintVertices ({1, -2}), KinematicsException);

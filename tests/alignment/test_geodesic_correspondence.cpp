@@ -208,7 +208,11 @@ TEST (GeodesicCorrespondence, RejectsBadInput)
   bad (2, 1) = std::numeric_limits<double>::infinity ();
   EXPECT_THROW (correspondence.setInputSource (bad), KinematicsException);
   EXPECT_THROW (correspondence.setMaxLeafSize (0), KinematicsException);
-  correspondence.setInputSource (GeodesicCoordinates::Zero (4, 3));
+  // No source rows: nothing to match, and no tree over nothing.
+  correspondence.setInputSource (GeodesicCoordinates (0, 2));
   correspondence.setInputTarget (GeodesicCoordinates::Zero (4, 2));
+  correspondence.determineReciprocalCorrespondences (indices, distances);
+  EXPECT_EQ (indices.size (), 0);
+  correspondence.setInputSource (GeodesicCoordinates::Zero (4, 3));
   EXPECT_THROW (correspondence.determineCorrespondences (indices, distances), KinematicsException);
 }

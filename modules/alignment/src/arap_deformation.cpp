@@ -193,6 +193,8 @@ ArapDeformation::setInputMesh (const TriangleMesh::ConstPtr& reference)
 {
   if (!reference)
     throw KinematicsException ("ArapDeformation: the reference mesh is null");
+  if (reference->empty ())
+    throw KinematicsException ("ArapDeformation: the reference mesh has no vertices");
   reference_ = reference;
   geometry_.reset ();
   factor_.reset ();

@@ -139,6 +139,8 @@ GeodesicCorrespondence::determineReciprocalCorrespondences (Eigen::VectorXi& ind
                                                             double max_distance)
 {
   determineCorrespondences (indices, distances, max_distance);
+  if (indices.size () == 0)
+    return;
   if (!source_tree_)
     source_tree_ = std::make_unique<Tree> (source_, max_leaf_size_);
   flann::KNNSimpleResultSet<double> result (1);

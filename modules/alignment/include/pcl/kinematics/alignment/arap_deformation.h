@@ -97,7 +97,7 @@ public:
   operator= (ArapDeformation&& other) noexcept;
 
   /** \brief Sets the reference mesh (the rest shape). Invalidates the factorisation.
-    * \throws KinematicsException when \a reference is null.
+    * \throws KinematicsException when \a reference is null or has no vertices.
     */
   void
   setInputMesh (const TriangleMesh::ConstPtr& reference);
