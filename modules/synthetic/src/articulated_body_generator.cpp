@@ -245,6 +245,15 @@ ArticulatedBodyGenerator::generate (SyntheticSequence& output) const
         problem = "frame " + std::to_string (f) + " has " + describe (t) + " where " +
                   (touching ? "the contact should add one handle to " : "it should match ") + "the rest pose's " +
                   describe (baseline);
+      // The handle appears once on the way in and vanishes once on the way out, no flicker.
+      if (problem.empty () && motion.contact && f > 0)
+      {
+        const ContactSchedule& c = *motion.contact;
+        const bool approaching = f > c.approach_begin && f <= c.hold_begin;
+        const bool releasing = f > c.hold_end && f <= c.release_end;
+        if ((approaching && t.genus < topology[f - 1].genus) || (releasing && t.genus > topology[f - 1].genus))
+          problem = "the handle of the contact flickers at frame " + std::to_string (f);
+      }
     }
     if (problem.empty ())
       break;

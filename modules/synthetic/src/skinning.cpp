@@ -62,6 +62,9 @@ LinearBlendSkinning::LinearBlendSkinning (const BodyModel& body, const Vertices&
 Vertices
 LinearBlendSkinning::deform (const PosedBody& posed) const
 {
+  if (posed.transforms.size () != parent_of_bone_.size () + 1)
+    throw KinematicsException ("linear blend skinning: the pose has " + std::to_string (posed.transforms.size ()) +
+                               " joints for a body of " + std::to_string (parent_of_bone_.size () + 1));
   Vertices result (rest_vertices_.rows (), 3);
   for (Eigen::Index v = 0; v < rest_vertices_.rows (); ++v)
   {

@@ -1,0 +1,1 @@
+pcl_kinematics_add_benchmark(synthetic SOURCES bench_synthetic.cpp LIBS pcl_kinematics::synthetic)
