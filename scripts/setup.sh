@@ -33,6 +33,8 @@ if [ "${SKIP_APT:-0}" != "1" ]; then
 fi
 
 BUILD_DIR="${BUILD_DIR:-build}"
+# ccache keys on paths: relative to the checkout, so that every clone shares one cache.
+export CCACHE_BASEDIR="$PWD"
 if [ ! -f "$BUILD_DIR/CMakeCache.txt" ]; then
   cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release ${CMAKE_ARGS:-}
 fi

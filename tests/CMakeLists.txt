@@ -21,3 +21,11 @@ foreach(dir IN LISTS test_dirs)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The installed package works for a project outside this tree (find_package + link + run).
+add_test(NAME InstalledPackage.ConsumerBuildsAndRuns
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/examples/consumer
+          -DWORK_DIR=${CMAKE_BINARY_DIR}/consumer_check
+          -P ${PROJECT_SOURCE_DIR}/cmake/CheckConsumer.cmake)
+set_tests_properties(InstalledPackage.ConsumerBuildsAndRuns PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
