@@ -83,7 +83,7 @@ public:
   using Ptr = std::shared_ptr<ArticulatedBodyGenerator>;
   using ConstPtr = std::shared_ptr<const ArticulatedBodyGenerator>;
 
-  /** \brief Default grid resolution: about 9,000 vertices per frame for the human. */
+  /** \brief Default grid resolution: about 8,000 vertices per frame for the human. */
   static constexpr int kDefaultResolution = 100;
 
   /** \brief A generator of the human preset, 60 frames, seed 0, default resolution. */
