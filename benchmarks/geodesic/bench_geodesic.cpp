@@ -133,7 +133,7 @@ BM_SampledMu (benchmark::State& state)
 }
 BENCHMARK (BM_SampledMu)
     ->Args ({10, 32, 0})->Args ({10, 64, 0})->Args ({10, 128, 0})->Args ({10, 64, 1})
-    ->Args ({40, 64, 0})->Args ({40, 64, 1})
+    ->Args ({40, 32, 0})->Args ({40, 64, 0})->Args ({40, 64, 1})
     ->Unit (benchmark::kMillisecond);
 
 void
