@@ -1,0 +1,20 @@
+# Ceres (Debian libceres-dev) fits the paper's sum-of-norms rigid motion (eq. 9). Found here
+# rather than at the top level so that only this module depends on it; it stays out of the
+# public headers (PRIVATE), and the imported target is made global for static builds.
+if(NOT TARGET Ceres::ceres)
+  find_package(Ceres REQUIRED)
+  if(TARGET Ceres::ceres)
+    set_target_properties(Ceres::ceres PROPERTIES IMPORTED_GLOBAL TRUE)
+  endif()
+endif()
+
+# Step III.i (Mukasa et al. 2014, section 6.1): annuli and cones, rigid motion fitting,
+# merge-error clustering into kinematic cones.
+pcl_kinematics_add_module(kinematics
+  SOURCES
+    src/rigid_motion.cpp
+    src/annulus_partition.cpp
+    src/merge_error.cpp
+    src/kinematic_cone_estimator.cpp
+  PUBLIC_DEPS pcl_kinematics::geodesic
+  PRIVATE_DEPS Ceres::ceres)

@@ -1,0 +1,165 @@
+#pragma once
+
+#include <pcl/kinematics/common/aligned_interval.h>
+#include <pcl/kinematics/common/progress.h>
+#include <pcl/kinematics/geodesic/geodesic_distance.h>
+#include <pcl/kinematics/kinematics/kinematic_cone.h>
+#include <pcl/kinematics/kinematics/rigid_motion.h>
+
+#include <memory>
+#include <vector>
+
+namespace pcl {
+namespace kinematics {
+
+/** \brief Step III.i of Mukasa et al. 2014 (section 6.1.1.1, 6.1.2): per interval and leaf, the
+  * cone of annuli on the reference mesh, the annuli's rigid motions between consecutive frames,
+  * and the merge-error clustering into a kinematic cone of rigid and non-rigid areas.
+  *
+  * \code
+  * pcl::kinematics::KinematicConeEstimator estimator;
+  * estimator.setInputIntervals (aligned);          // Step II's output
+  * estimator.setAutoMergeThreshold (true);         // or setMergeThreshold (1.2)
+  * pcl::kinematics::KinematicConeResult cones;
+  * estimator.estimate (cones);
+  * \endcode
+  *
+  * Each interval is processed on its own (cone matching across intervals, section 6.1.1.2-
+  * 6.1.3, is not done here).
+  */
+class KinematicConeEstimator
+{
+public:
+  using Ptr = std::shared_ptr<KinematicConeEstimator>;
+  using ConstPtr = std::shared_ptr<const KinematicConeEstimator>;
+
+  /** \brief The paper's merge threshold theta_r (section 6.1.2.3, Fig. 11). */
+  static constexpr double kDefaultMergeThreshold = 1.2;
+  /** \brief The paper's annulus width: 1/25 of the largest geodesic distance from the leaf. */
+  static constexpr double kDefaultAnnulusWidthFraction = 1.0 / 25.0;
+  /** \brief Default noise floor per vertex, as a fraction of the bounding-box diagonal. */
+  static constexpr double kDefaultNoiseFloor = 1e-4;
+
+  /** \brief An estimator with the paper's settings. */
+  KinematicConeEstimator () = default;
+
+  /** \brief One interval to process. */
+  void
+  setInputInterval (const AlignedInterval::ConstPtr& interval) { intervals_ = {interval}; }
+
+  /** \brief The intervals to process (Step II's output), in sequence order. */
+  void
+  setInputIntervals (const std::vector<AlignedInterval::ConstPtr>& intervals) { intervals_ = intervals; }
+
+  /** \brief The intervals to process, copied. */
+  void
+  setInputIntervals (const std::vector<AlignedInterval>& intervals);
+
+  /** \brief The intervals to process. */
+  const std::vector<AlignedInterval::ConstPtr>&
+  getInputIntervals () const { return intervals_; }
+
+  /** \brief A fixed merge threshold theta_r (default 1.2); turns the automatic choice off. */
+  void
+  setMergeThreshold (double theta_r)
+  {
+    merge_threshold_ = theta_r;
+    automatic_ = false;
+  }
+
+  /** \brief The fixed merge threshold theta_r. */
+  double
+  getMergeThreshold () const { return merge_threshold_; }
+
+  /** \brief Chooses theta_r by sweeping it and keeping the value that maximises the number of
+    * clustered sub-surfaces (the paper's criterion, Fig. 11); ties go to the value nearest
+    * getMergeThreshold (). Default off.
+    */
+  void
+  setAutoMergeThreshold (bool automatic) { automatic_ = automatic; }
+
+  /** \brief Whether theta_r is chosen automatically. */
+  bool
+  getAutoMergeThreshold () const { return automatic_; }
+
+  /** \brief The values the automatic choice tries: lowest .. highest by step (default 1.0 ..
+    * 2.0 by 0.05).
+    */
+  void
+  setMergeThresholdSweep (double lowest, double highest, double step);
+
+  /** \brief Annulus width as a fraction of the largest geodesic distance from the leaf
+    * (default 1/25, the paper's footnote 1).
+    */
+  void
+  setAnnulusWidthFraction (double fraction) { width_fraction_ = fraction; }
+
+  /** \brief Annulus width as a fraction of the largest geodesic distance from the leaf. */
+  double
+  getAnnulusWidthFraction () const { return width_fraction_; }
+
+  /** \brief The residual per vertex that is no evidence of non-rigidity, as a fraction of the
+    * reference mesh's bounding-box diagonal (default 1e-4); see mergeError ().
+    */
+  void
+  setNoiseFloor (double fraction) { noise_floor_ = fraction; }
+
+  /** \brief The noise floor per vertex (fraction of the diagonal). */
+  double
+  getNoiseFloor () const { return noise_floor_; }
+
+  /** \brief How rigid motions are fitted (default LeastSquares, the closed form; SumOfNorms
+    * is the paper's eq. (9) criterion with Ceres, much slower).
+    */
+  void
+  setRigidFitMethod (RigidFitMethod method) { fit_method_ = method; }
+
+  /** \brief How rigid motions are fitted. */
+  RigidFitMethod
+  getRigidFitMethod () const { return fit_method_; }
+
+  /** \brief Geodesic distances for the annuli (default FastMarching, the smoother rings). */
+  void
+  setGeodesicMethod (GeodesicMethod method) { geodesic_method_ = method; }
+
+  /** \brief Geodesic method for the annuli. */
+  GeodesicMethod
+  getGeodesicMethod () const { return geodesic_method_; }
+
+  /** \brief Connected pieces of a ring smaller than this are slivers, not limbs (default 3). */
+  void
+  setMinPieceVertices (int count) { min_piece_vertices_ = count; }
+
+  /** \brief Smallest piece of a ring that counts as a limb. */
+  int
+  getMinPieceVertices () const { return min_piece_vertices_; }
+
+  /** \brief Receives progress reports (stage "cones", intervals done). */
+  void
+  setProgressCallback (ProgressCallback callback) { progress_ = std::move (callback); }
+
+  /** \brief Builds the kinematic cones of every input interval into \a result.
+    * \throws KinematicsException on no input, an interval whose frames do not share one
+    * connectivity, a reference frame outside the interval, a leaf vertex out of range, or
+    * invalid settings.
+    */
+  void
+  estimate (KinematicConeResult& result) const;
+
+private:
+  std::vector<AlignedInterval::ConstPtr> intervals_;
+  double merge_threshold_ = kDefaultMergeThreshold;
+  bool automatic_ = false;
+  double sweep_lowest_ = 1.0;
+  double sweep_highest_ = 2.0;
+  double sweep_step_ = 0.05;
+  double width_fraction_ = kDefaultAnnulusWidthFraction;
+  double noise_floor_ = kDefaultNoiseFloor;
+  RigidFitMethod fit_method_ = RigidFitMethod::LeastSquares;
+  GeodesicMethod geodesic_method_ = GeodesicMethod::FastMarching;
+  int min_piece_vertices_ = 3;
+  ProgressCallback progress_;
+};
+
+}  // namespace kinematics
+}  // namespace pcl
