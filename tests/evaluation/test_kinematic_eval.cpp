@@ -1,6 +1,7 @@
 // Runs the built kinematic_eval on skeleton files written here, by hand, in the format of
 // ../shared/spec/skeleton-json.md.
 
+#include "app_runner.h"
 #include "test_data.h"
 
 #include <gmock/gmock.h>
@@ -79,21 +80,7 @@ writeFile (const fs::path& path, const std::string& text)
   std::ofstream (path) << text;
 }
 
-std::string
-readFile (const fs::path& path)
-{
-  std::ifstream in (path);
-  std::stringstream text;
-  text << in.rdbuf ();
-  return text.str ();
-}
-
-struct Outcome
-{
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Outcome = pcl::kinematics::test::AppOutcome;
 
 class KinematicEval : public ::testing::Test
 {
@@ -101,11 +88,8 @@ protected:
   void
   SetUp () override
   {
-    binary_ = fs::path (PCL_KINEMATICS_APPS_DIR) / "kinematic_eval";
-    // Not built when the apps are switched off, or while apps/CMakeLists.txt gives the app
-    // folder's build files the binary's path (see apps/kinematic_eval/CMakeLists.txt).
-    if (!fs::is_regular_file (binary_))
-      GTEST_SKIP () << binary_ << " is not built";
+    if (!fs::is_regular_file (pcl::kinematics::test::appPath ("kinematic_eval")))
+      GTEST_SKIP () << "kinematic_eval is not built (PCL_KINEMATICS_BUILD_APPS off)";
     dir_ = pcl::kinematics::test::makeTempDir (
         ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
   }
@@ -120,16 +104,7 @@ protected:
   Outcome
   run (const std::string& arguments) const
   {
-    const fs::path out = dir_ / "stdout.txt";
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command = "\"" + binary_.string () + "\" " + arguments + " > \"" +
-                                out.string () + "\" 2> \"" + err.string () + "\"";
-    const int status = std::system (command.c_str ());
-    Outcome result;
-    result.exit_code = WIFEXITED (status) ? WEXITSTATUS (status) : -1;
-    result.out = readFile (out);
-    result.err = readFile (err);
-    return result;
+    return pcl::kinematics::test::runApp ("kinematic_eval", arguments, dir_);
   }
 
   std::string
@@ -138,7 +113,6 @@ protected:
     return "\"" + (dir_ / name).string () + "\"";
   }
 
-  fs::path binary_;
   fs::path dir_;
 };
 

@@ -1,0 +1,139 @@
+// kinematic_estimate run as a user runs it: on generated frames, on bad input, on bad options.
+#include "app_runner.h"
+#include "test_data.h"
+
+#include <pcl/kinematics/common/triangle_mesh.h>
+#include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/text_file.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace fs = std::filesystem;
+using namespace pcl::kinematics;
+using ::testing::HasSubstr;
+
+namespace {
+
+class KinematicEstimate : public ::testing::Test
+{
+protected:
+  void
+  SetUp () override
+  {
+    for (const char* program : {"kinematic_estimate", "kinematic_synth"})
+      if (!fs::exists (test::appPath (program)))
+        GTEST_SKIP () << program << " is not built";
+    dir_ = test::makeTempDir (::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
+  }
+
+  void
+  TearDown () override
+  {
+    if (!dir_.empty ())
+      fs::remove_all (dir_);
+  }
+
+  test::AppOutcome
+  estimate (const std::string& arguments) const
+  {
+    return test::runApp ("kinematic_estimate", arguments + " --quiet", dir_);
+  }
+
+  /** Frames of a generated snake (quick to make), in dir/frames. */
+  fs::path
+  makeFrames (const std::string& extra = "") const
+  {
+    const fs::path frames = dir_ / "frames";
+    const auto made = test::runApp ("kinematic_synth", "--preset snake --frames 8 --seed 31 --resolution 64 --quiet " +
+                                                           extra + " --output " + frames.string (), dir_);
+    EXPECT_EQ (made.exit_code, 0) << made.err;
+    return frames;
+  }
+
+  static int
+  lineCount (const std::string& text)
+  {
+    return static_cast<int> (std::count (text.begin (), text.end (), '\n'));
+  }
+
+  fs::path dir_;
+};
+
+}  // namespace
+
+TEST_F (KinematicEstimate, WritesAReportWhoseIntervalsCoverTheSequence)
+{
+  const fs::path frames = makeFrames ("--contact");
+  const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string ());
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((dir_ / "out" / "report.json").string ()));
+  EXPECT_EQ (report["frame_count"], 8);
+  ASSERT_EQ (report["correlations"].size (), 7u);
+  int next = 0;
+  for (const auto& interval : report["intervals"])
+  {
+    EXPECT_EQ (interval[0].get<int> (), next);
+    next = interval[1].get<int> () + 1;
+  }
+  EXPECT_EQ (next, 8);
+  // The snake bites its tail: a topology change, found from the surfaces themselves.
+  const nlohmann::json truth = nlohmann::json::parse (io::readTextFile ((frames / "ground_truth.json").string ()));
+  EXPECT_EQ (report["cut_frames"], truth["topology_changes"]);
+  EXPECT_TRUE (report["timings"].contains ("load"));
+  EXPECT_TRUE (report["timings"].contains ("topology"));
+}
+
+TEST_F (KinematicEstimate, AMissingInputIsOneLineAndExitCodeTwoAndNoReport)
+{
+  const auto run = estimate ("--input " + (dir_ / "nowhere").string () + " --output " + (dir_ / "out").string ());
+  EXPECT_EQ (run.exit_code, 2);
+  EXPECT_EQ (lineCount (run.err), 1) << run.err;
+  EXPECT_THAT (run.err, HasSubstr ("nowhere"));
+  EXPECT_FALSE (fs::exists (dir_ / "out" / "report.json"));
+}
+
+TEST_F (KinematicEstimate, ABadFrameIsNamedWithItsFileAndFrame)
+{
+  const fs::path frames = makeFrames ();
+  // Frame 5 gets a NaN coordinate.
+  const fs::path bad = frames / "frame_0005.ply";
+  TriangleMesh mesh = io::loadMesh (bad.string ());
+  Vertices vertices = mesh.vertices ();
+  vertices (3, 1) = std::nan ("");
+  std::string text = "ply\nformat ascii 1.0\nelement vertex " + std::to_string (vertices.rows ()) +
+                     "\nproperty double x\nproperty double y\nproperty double z\nelement face " +
+                     std::to_string (mesh.faceCount ()) + "\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int v = 0; v < vertices.rows (); ++v)
+    text += std::to_string (vertices (v, 0)) + " " + (v == 3 ? std::string ("nan") : std::to_string (vertices (v, 1))) +
+            " " + std::to_string (vertices (v, 2)) + "\n";
+  for (int f = 0; f < mesh.faceCount (); ++f)
+    text += "3 " + std::to_string (mesh.faces () (f, 0)) + " " + std::to_string (mesh.faces () (f, 1)) + " " +
+            std::to_string (mesh.faces () (f, 2)) + "\n";
+  io::writeTextFile (bad.string (), text);
+
+  const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string ());
+  EXPECT_EQ (run.exit_code, 2);
+  EXPECT_EQ (lineCount (run.err), 1) << run.err;
+  EXPECT_THAT (run.err, HasSubstr ("frame_0005.ply"));
+  EXPECT_THAT (run.err, HasSubstr ("frame 5"));
+  EXPECT_THAT (run.err, HasSubstr ("vertex 3"));
+  EXPECT_FALSE (fs::exists (dir_ / "out" / "report.json"));
+}
+
+TEST_F (KinematicEstimate, BadOptionsAreRejected)
+{
+  const fs::path frames = makeFrames ();
+  for (const char* options : {"--mu sometimes", "--bins 1", "--threads -3", "--stop-after everything",
+                              "--no-such-option"})
+  {
+    const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " " + options);
+    EXPECT_EQ (run.exit_code, 2) << options;
+    EXPECT_EQ (lineCount (run.err), 1) << options << ": " << run.err;
+  }
+  EXPECT_FALSE (fs::exists (dir_ / "out" / "report.json"));
+  EXPECT_EQ (estimate ("--help").exit_code, 0);
+}
