@@ -16,5 +16,6 @@ pcl_kinematics_add_module(kinematics
     src/annulus_partition.cpp
     src/merge_error.cpp
     src/kinematic_cone_estimator.cpp
+    src/bone_length_optimizer.cpp
   PUBLIC_DEPS pcl_kinematics::geodesic
   PRIVATE_DEPS Ceres::ceres)
