@@ -11,12 +11,15 @@ if(NOT TARGET FLANN::FLANN)
   endforeach()
 endif()
 
-# Step II (Mukasa et al. 2014, section 5). The geodesic module, leaf detection and the
-# GeodesicAligner come on top of these building blocks.
+# Step II (Mukasa et al. 2014, section 5): ARAP, geodesic-coordinate correspondence, leaf
+# detection and tracking, closest points on a surface, and the GeodesicAligner on top of them.
 pcl_kinematics_add_module(alignment
   SOURCES
     src/rotation_fit.cpp
     src/arap_deformation.cpp
     src/geodesic_correspondence.cpp
-  PUBLIC_DEPS pcl_kinematics::common Eigen3::Eigen
+    src/leaf_detection.cpp
+    src/surface_projection.cpp
+    src/geodesic_aligner.cpp
+  PUBLIC_DEPS pcl_kinematics::common pcl_kinematics::geodesic Eigen3::Eigen
   PRIVATE_DEPS FLANN::FLANN)

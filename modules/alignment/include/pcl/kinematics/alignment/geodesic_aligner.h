@@ -1,0 +1,230 @@
+#pragma once
+
+#include <pcl/kinematics/alignment/geodesic_correspondence.h>
+#include <pcl/kinematics/alignment/leaf_detection.h>
+#include <pcl/kinematics/common/aligned_interval.h>
+#include <pcl/kinematics/common/interval.h>
+#include <pcl/kinematics/common/mesh_sequence.h>
+#include <pcl/kinematics/common/progress.h>
+#include <pcl/kinematics/geodesic/mu_function.h>
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <vector>
+
+namespace pcl {
+namespace kinematics {
+
+/** \brief Step II of Mukasa et al. (2014, section 5): time-coherent meshes per interval.
+  *
+  * For every interval: leaves (local maxima of mu, LeafDetector) in every frame, tracked from
+  * the first frame by eq. (3) (trackLeaves); the interval keeps the leaves tracked through all
+  * of its frames. Geodesic coordinates of every vertex of every frame (eq. (4),
+  * geodesicCoordinates: one fast-marching solve per leaf and frame). The middle frame is the
+  * reference (5.3); each reference vertex is matched to the vertex of every other frame with
+  * the nearest geodesic coordinates (eqs. (5)-(6), GeodesicCorrespondence), and the reference
+  * mesh is deformed onto the frame by ARAP (ArapDeformation) with the matches as soft
+  * constraints.
+  *
+  * What makes the result accurate, beyond the paper:
+  * - frames are deformed outward from the reference, each starting from its neighbour's
+  *   result (the frame rate is high, section 5.1);
+  * - each frame's coordinates are scaled so that its leaf-to-leaf distances sum to the
+  *   reference's (the surface stretches a little where limbs bend);
+  * - a match is rejected when its geodesic-coordinate distance exceeds
+  *   getRejectionFactor () x the frame's median, or when its target lies farther from the
+  *   starting guess than getRejectionFactor () x the median such displacement (a match that
+  *   slid round a limb, whose cross-section all lies at almost the same distances from the
+  *   leaves); a rejected vertex is pulled to the closest point of the target surface instead
+  *   (every vertex keeps a constraint, so the factorisation is computed once per interval);
+  * - getRefinementRounds () ICP-like rounds follow: the targets become the closest points of
+  *   the target surface to the current result, and ARAP runs again from it.
+  *
+  * An interval whose frames already share the reference's connectivity is passed through
+  * unchanged (AlignedInterval::deformed false, residuals 0). Problems that still allow a
+  * result are reported in AlignedInterval::warnings: fewer than two leaves (the frames are
+  * then tracked by the closest-point rounds alone), leaves lost mid-interval, frames in
+  * several pieces.
+  *
+  * \code
+  * pcl::kinematics::GeodesicAligner aligner;
+  * aligner.setInputSequence (sequence);
+  * aligner.setIntervals (intervals);
+  * aligner.setMu (segmenter.getMu ());   // optional: reuse Step I's mu
+  * std::vector<pcl::kinematics::AlignedInterval> aligned;
+  * aligner.align (aligned);
+  * \endcode
+  */
+class GeodesicAligner
+{
+public:
+  using Ptr = std::shared_ptr<GeodesicAligner>;
+  using ConstPtr = std::shared_ptr<const GeodesicAligner>;
+
+  /** \brief Sets the sequence to align. */
+  void
+  setInputSequence (const MeshSequence::ConstPtr& sequence) { sequence_ = sequence; }
+
+  /** \brief The sequence to align. */
+  const MeshSequence::ConstPtr&
+  getInputSequence () const { return sequence_; }
+
+  /** \brief Sets the topology-coherent intervals (Step I); empty (default): the whole
+    * sequence is one interval.
+    */
+  void
+  setIntervals (std::vector<Interval> intervals) { intervals_ = std::move (intervals); }
+
+  /** \brief The intervals. */
+  const std::vector<Interval>&
+  getIntervals () const { return intervals_; }
+
+  /** \brief Sets mu of every frame (Eq. 1, e.g. TopologySegmenter::getMu ()); empty (default):
+    * computed with getMuFunction ().
+    */
+  void
+  setMu (std::vector<Eigen::VectorXd> mu) { mu_ = std::move (mu); }
+
+  /** \brief The mu evaluation used when no mu was set (default MuFunction's: sampled, 64 bases). */
+  void
+  setMuFunction (const MuFunction& mu_function) { mu_function_ = mu_function; }
+
+  /** \brief The mu evaluation used when no mu was set. */
+  const MuFunction&
+  getMuFunction () const { return mu_function_; }
+
+  /** \brief The leaf detector (its radius and prominence, see LeafDetector). */
+  void
+  setLeafDetector (const LeafDetector& detector) { detector_ = detector; }
+
+  /** \brief The leaf detector. */
+  const LeafDetector&
+  getLeafDetector () const { return detector_; }
+
+  /** \brief Leaf neighbourhood radius, fraction of sqrt (area) (default 0.1, LeafDetector). */
+  void
+  setLeafRadius (double fraction) { detector_.setRadius (fraction); }
+
+  /** \brief Smallest leaf prominence in normalised mu (default 0.03, LeafDetector). */
+  void
+  setLeafProminence (double prominence) { detector_.setMinimumProminence (prominence); }
+
+  /** \brief Fraction of the leaf prominence that a leaf candidate needs to continue a track
+    * (default 0.25): a leaf found in the first frame is followed through frames where its
+    * tip is a little flatter, rather than lost.
+    * \throws KinematicsException unless in (0, 1].
+    */
+  void
+  setTrackingProminenceRatio (double ratio);
+
+  /** \brief Fraction of the leaf prominence that continues a track (default 0.25). */
+  double
+  getTrackingProminenceRatio () const { return tracking_ratio_; }
+
+  /** \brief ARAP local/global iterations per frame with the geodesic matches (default 10).
+    * \throws KinematicsException when below 1.
+    */
+  void
+  setArapIterations (int iterations);
+
+  /** \brief ARAP iterations with the geodesic matches (default 10). */
+  int
+  getArapIterations () const { return arap_iterations_; }
+
+  /** \brief The ARAP constraint weight lambda (default 0.03, see ArapDeformation): with every
+    * vertex constrained, a small lambda lets the rigidity of the reference average out the
+    * scatter of the geodesic matches (a match is only as precise as the target's vertex
+    * spacing and the near-isometry of the motion) instead of copying it, while the
+    * closest-point rounds still bring the surface onto the target.
+    * \throws KinematicsException unless positive and finite.
+    */
+  void
+  setConstraintWeight (double weight);
+
+  /** \brief The ARAP constraint weight lambda (default 0.03). */
+  double
+  getConstraintWeight () const { return constraint_weight_; }
+
+  /** \brief Closest-point refinement rounds after the geodesic one (default 4; 0: none).
+    * \throws KinematicsException when negative.
+    */
+  void
+  setRefinementRounds (int rounds);
+
+  /** \brief Closest-point refinement rounds (default 4). */
+  int
+  getRefinementRounds () const { return refinement_rounds_; }
+
+  /** \brief ARAP iterations of each refinement round (default 3).
+    * \throws KinematicsException when below 1.
+    */
+  void
+  setRefinementIterations (int iterations);
+
+  /** \brief ARAP iterations of each refinement round (default 3). */
+  int
+  getRefinementIterations () const { return refinement_iterations_; }
+
+  /** \brief Matches farther than this many medians are rejected (default 3, see the class
+    * description). \throws KinematicsException unless > 0 (infinity: no rejection).
+    */
+  void
+  setRejectionFactor (double factor);
+
+  /** \brief Rejection factor (default 3). */
+  double
+  getRejectionFactor () const { return rejection_factor_; }
+
+  /** \brief Receives progress reports (stage "alignment", frames done). */
+  void
+  setProgressCallback (ProgressCallback callback) { progress_ = std::move (callback); }
+
+  /** \brief Aligns every interval into \a output (one AlignedInterval per interval).
+    * \throws KinematicsException when there is no sequence, the intervals do not lie inside
+    * it, the mu given has the wrong size, or a frame has no vertex.
+    */
+  void
+  align (std::vector<AlignedInterval>& output);
+
+  /** \brief Per input frame, the number of leaves detected there (after align ()). */
+  const std::vector<int>&
+  getLeafCounts () const { return leaf_counts_; }
+
+  /** \brief Per input frame, the leaves detected there (after align ()). */
+  const std::vector<std::vector<LeafCandidate>>&
+  getDetectedLeaves () const { return detected_; }
+
+private:
+  void
+  alignInterval (const Interval& interval, AlignedInterval& result, std::size_t& done);
+  void
+  deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done);
+
+  MeshSequence::ConstPtr sequence_;
+  std::vector<Interval> intervals_;
+  std::vector<Eigen::VectorXd> mu_;
+  MuFunction mu_function_;
+  LeafDetector detector_;
+  double tracking_ratio_ = 0.25;
+  int arap_iterations_ = 10;
+  double constraint_weight_ = 0.03;
+  int refinement_rounds_ = 4;
+  int refinement_iterations_ = 3;
+  double rejection_factor_ = 3.0;
+  ProgressCallback progress_;
+  std::vector<int> leaf_counts_;
+  std::vector<std::vector<LeafCandidate>> detected_;
+  std::vector<std::vector<LeafCandidate>> relaxed_;
+  std::size_t progress_total_ = 0;
+};
+
+/** \brief Eq. (4): the geodesic coordinates of every vertex of \a mesh, its distances to the
+  * \a leaves (one single-source solve per leaf with \a geodesic, set to \a mesh). A vertex
+  * that a leaf cannot reach (another connected component) gets \a unreachable in that column.
+  */
+GeodesicCoordinates
+geodesicCoordinates (GeodesicDistance& geodesic, const std::vector<int>& leaves, double unreachable);
+
+}  // namespace kinematics
+}  // namespace pcl

@@ -1,0 +1,426 @@
+#include <pcl/kinematics/alignment/arap_deformation.h>
+#include <pcl/kinematics/alignment/geodesic_aligner.h>
+#include <pcl/kinematics/alignment/surface_projection.h>
+#include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/geodesic/geodesic_distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <string>
+
+namespace pcl {
+namespace kinematics {
+
+void
+GeodesicAligner::setTrackingProminenceRatio (double ratio)
+{
+  if (!(ratio > 0.0 && ratio <= 1.0))
+    throw KinematicsException ("GeodesicAligner: the tracking prominence ratio must lie in (0, 1]");
+  tracking_ratio_ = ratio;
+}
+
+void
+GeodesicAligner::setArapIterations (int iterations)
+{
+  if (iterations < 1)
+    throw KinematicsException ("GeodesicAligner: at least one ARAP iteration is needed");
+  arap_iterations_ = iterations;
+}
+
+void
+GeodesicAligner::setConstraintWeight (double weight)
+{
+  if (!(weight > 0.0) || !std::isfinite (weight))
+    throw KinematicsException ("GeodesicAligner: the constraint weight must be positive and finite");
+  constraint_weight_ = weight;
+}
+
+void
+GeodesicAligner::setRefinementRounds (int rounds)
+{
+  if (rounds < 0)
+    throw KinematicsException ("GeodesicAligner: the refinement rounds cannot be negative");
+  refinement_rounds_ = rounds;
+}
+
+void
+GeodesicAligner::setRefinementIterations (int iterations)
+{
+  if (iterations < 1)
+    throw KinematicsException ("GeodesicAligner: a refinement round needs at least one iteration");
+  refinement_iterations_ = iterations;
+}
+
+void
+GeodesicAligner::setRejectionFactor (double factor)
+{
+  if (!(factor > 0.0))
+    throw KinematicsException ("GeodesicAligner: the rejection factor must be positive");
+  rejection_factor_ = factor;
+}
+
+// Eq. (4): x_geo(v) = (g(v, leaf_1), ..., g(v, leaf_L)).
+GeodesicCoordinates
+geodesicCoordinates (GeodesicDistance& geodesic, const std::vector<int>& leaves, double unreachable)
+{
+  const int n = geodesic.getInputMesh ().vertexCount ();
+  GeodesicCoordinates coordinates (n, static_cast<Eigen::Index> (leaves.size ()));
+  Eigen::VectorXd distances;
+  for (std::size_t j = 0; j < leaves.size (); ++j)
+  {
+    geodesic.compute (leaves[j], distances);
+    for (int v = 0; v < n; ++v)
+      coordinates (v, static_cast<Eigen::Index> (j)) = std::isfinite (distances[v]) ? distances[v] : unreachable;
+  }
+  return coordinates;
+}
+
+namespace {
+
+double
+median (std::vector<double> values)
+{
+  if (values.empty ())
+    return 0.0;
+  const auto middle = values.begin () + static_cast<std::ptrdiff_t> (values.size () / 2);
+  std::nth_element (values.begin (), middle, values.end ());
+  return *middle;
+}
+
+bool
+sameConnectivity (const TriangleMesh& a, const TriangleMesh& b)
+{
+  if (a.topologyPtr () == b.topologyPtr ())
+    return true;
+  return a.vertexCount () == b.vertexCount () && a.faces ().rows () == b.faces ().rows () && a.faces () == b.faces ();
+}
+
+/** Components with more than one vertex (unreferenced vertices are components of their own). */
+int
+surfacePieces (const TriangleMesh& mesh)
+{
+  const std::vector<int>& sizes = mesh.topology ().componentSizes ();
+  return static_cast<int> (std::count_if (sizes.begin (), sizes.end (), [] (int s) { return s > 1; }));
+}
+
+std::string
+frameName (int f)
+{
+  return "frame " + std::to_string (f);
+}
+
+}  // namespace
+
+void
+GeodesicAligner::align (std::vector<AlignedInterval>& output)
+{
+  output.clear ();
+  if (!sequence_ || sequence_->empty ())
+    throw KinematicsException ("GeodesicAligner: no input sequence (or an empty one)");
+  const MeshSequence& sequence = *sequence_;
+  const int frame_count = sequence.size ();
+  std::vector<Interval> intervals = intervals_;
+  if (intervals.empty ())
+    intervals.push_back ({0, frame_count - 1});
+  for (const Interval& interval : intervals)
+    if (interval.begin < 0 || interval.end >= frame_count || interval.end < interval.begin)
+      throw KinematicsException ("GeodesicAligner: interval [" + std::to_string (interval.begin) + ", " +
+                                 std::to_string (interval.end) + "] does not lie inside the " +
+                                 std::to_string (frame_count) + " frames of the sequence");
+  if (!mu_.empty () && static_cast<int> (mu_.size ()) != frame_count)
+    throw KinematicsException ("GeodesicAligner: mu is given for " + std::to_string (mu_.size ()) +
+                               " frames, the sequence has " + std::to_string (frame_count));
+  for (int f = 0; f < frame_count; ++f)
+  {
+    if (sequence[f].empty ())
+      throw KinematicsException ("GeodesicAligner: the frame has no vertex", sequence.source (f), f);
+    if (!mu_.empty () && mu_[f].size () != sequence[f].vertexCount ())
+      throw KinematicsException ("GeodesicAligner: mu has " + std::to_string (mu_[f].size ()) + " values for " +
+                                     std::to_string (sequence[f].vertexCount ()) + " vertices",
+                                 sequence.source (f), f);
+  }
+
+  progress_total_ = 0;
+  for (const Interval& interval : intervals)
+    progress_total_ += 2 * static_cast<std::size_t> (interval.size ());
+  std::size_t done = 0;
+
+  // 5.1: leaves of every frame, strict ones (the leaf count) and the relaxed candidates that
+  // may continue a track.
+  leaf_counts_.assign (static_cast<std::size_t> (frame_count), 0);
+  detected_.assign (static_cast<std::size_t> (frame_count), {});
+  relaxed_.assign (static_cast<std::size_t> (frame_count), {});
+  LeafDetector relaxed_detector = detector_;
+  relaxed_detector.setMinimumProminence (detector_.getMinimumProminence () * tracking_ratio_);
+  std::vector<bool> needed (static_cast<std::size_t> (frame_count), false);
+  for (const Interval& interval : intervals)
+    for (int f = interval.begin; f <= interval.end; ++f)
+      needed[f] = true;
+  for (int f = 0; f < frame_count; ++f)
+  {
+    if (!needed[f])
+      continue;
+    try
+    {
+      Eigen::VectorXd mu;
+      if (mu_.empty ())
+      {
+        MuFunction mu_function = mu_function_;
+        mu_function.setInputMesh (sequence[f]);
+        mu_function.compute (mu);
+      }
+      const Eigen::VectorXd& frame_mu = mu_.empty () ? mu : mu_[f];
+      relaxed_detector.detect (sequence[f], frame_mu, relaxed_[f]);
+      for (const LeafCandidate& candidate : relaxed_[f])
+        if (candidate.prominence >= detector_.getMinimumProminence ())
+          detected_[f].push_back (candidate);
+      // The strict leaves are the relaxed ones that pass the full prominence: the radius test
+      // is the same for both.
+      leaf_counts_[f] = static_cast<int> (detected_[f].size ());
+    }
+    catch (const KinematicsException& e)
+    {
+      throw e.withContext (sequence.source (f), f);
+    }
+    reportProgress (progress_, "alignment", ++done, progress_total_);
+  }
+
+  output.resize (intervals.size ());
+  for (std::size_t i = 0; i < intervals.size (); ++i)
+    alignInterval (intervals[i], output[i], done);
+}
+
+void
+GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& result, std::size_t& done)
+{
+  const MeshSequence& sequence = *sequence_;
+  result = AlignedInterval ();
+  result.interval = interval;
+  result.reference_frame = interval.begin + (interval.size () - 1) / 2;
+  const int reference_offset = result.reference_frame - interval.begin;
+
+  // Eq. (3) from the first frame: its strict leaves start the tracks, relaxed candidates
+  // continue them.
+  std::vector<const TriangleMesh*> frames;
+  std::vector<std::vector<int>> candidates;
+  std::vector<std::vector<Eigen::Vector3d>> normals;
+  for (int f = interval.begin; f <= interval.end; ++f)
+  {
+    frames.push_back (&sequence[f]);
+    std::vector<int> vertices;
+    std::vector<Eigen::Vector3d> tip_normals;
+    for (const LeafCandidate& c : f == interval.begin ? detected_[f] : relaxed_[f])
+    {
+      vertices.push_back (c.vertex);
+      tip_normals.push_back (c.normal);
+    }
+    candidates.push_back (std::move (vertices));
+    normals.push_back (std::move (tip_normals));
+  }
+  const std::vector<LeafTrack> tracks = trackLeaves (frames, candidates, normals);
+  for (const LeafTrack& track : tracks)
+  {
+    if (track.lost_at >= 0)
+    {
+      const Eigen::Vector3d p = sequence[interval.begin].vertex (track.vertices.front ());
+      std::ostringstream message;
+      message << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " ("
+              << p.x () << ", " << p.y () << ", " << p.z () << ") lost at " << frameName (interval.begin + track.lost_at)
+              << " (no mutual nearest leaf with an agreeing normal, eq. 3); dropped from the interval";
+      result.warnings.push_back (message.str ());
+      continue;
+    }
+    Leaf leaf;
+    leaf.reference_vertex = track.vertices[reference_offset];
+    leaf.track = track.vertices;
+    result.leaves.push_back (std::move (leaf));
+  }
+  int frames_with_more = 0;
+  int first_with_more = -1;
+  for (int f = interval.begin; f <= interval.end; ++f)
+    if (leaf_counts_[f] > static_cast<int> (result.leaves.size ()))
+    {
+      if (frames_with_more++ == 0)
+        first_with_more = f;
+    }
+  if (frames_with_more > 0)
+    result.warnings.push_back (std::to_string (frames_with_more) + " frames (first: " + frameName (first_with_more) +
+                               ") have more leaves than the " + std::to_string (result.leaves.size ()) +
+                               " tracked through the interval");
+  for (int f = interval.begin; f <= interval.end; ++f)
+  {
+    const int pieces = surfacePieces (sequence[f]);
+    if (pieces > 1)
+      result.warnings.push_back (frameName (f) + " is in " + std::to_string (pieces) +
+                                 " pieces: geodesic coordinates do not cross between them");
+  }
+  if (result.leaves.size () < 2)
+    result.warnings.push_back ("the interval has " + std::to_string (result.leaves.size ()) +
+                               " leaves tracked through it (2 or more are needed for geodesic coordinates); "
+                               "its frames are aligned by closest points alone");
+
+  const TriangleMesh& reference = sequence[result.reference_frame];
+  bool shared = true;
+  for (int f = interval.begin; f <= interval.end && shared; ++f)
+    shared = sameConnectivity (sequence[f], reference);
+  if (shared)
+  {
+    // Already time-coherent (the crane): nothing to deform.
+    std::vector<TriangleMesh> meshes;
+    for (int f = interval.begin; f <= interval.end; ++f)
+      meshes.push_back (reference.withVertices (sequence[f].vertices ()));
+    result.frames = MeshSequence (std::move (meshes));
+    result.residuals.assign (static_cast<std::size_t> (interval.size ()), 0.0);
+    result.deformed = false;
+    done += static_cast<std::size_t> (interval.size ());
+    reportProgress (progress_, "alignment", done, progress_total_);
+    return;
+  }
+  deformInterval (interval, result, done);
+}
+
+void
+GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done)
+{
+  const MeshSequence& sequence = *sequence_;
+  const int size = interval.size ();
+  const int r = result.reference_frame - interval.begin;
+  const TriangleMesh& reference = sequence[result.reference_frame];
+  const auto reference_ptr = std::make_shared<const TriangleMesh> (reference);
+  const int n = reference.vertexCount ();
+  const std::size_t leaf_count = result.leaves.size ();
+  const bool geodesic_matching = leaf_count >= 2;
+  // A vertex no leaf reaches gets this coordinate: far from every reachable value.
+  const double unreachable = 10.0 * std::sqrt (reference.area ());
+
+  // Eq. (4) for one frame, scaled so that its leaf-to-leaf distances sum to the reference's.
+  GeodesicDistance geodesic;
+  geodesic.setMethod (GeodesicMethod::FastMarching);
+  double reference_leaf_sum = 0.0;
+  const auto coordinatesOf = [&] (int t, double& leaf_sum) {
+    std::vector<int> leaves;
+    for (const Leaf& leaf : result.leaves)
+      leaves.push_back (leaf.track[t]);
+    geodesic.setInputMesh (sequence[interval.begin + t]);
+    GeodesicCoordinates x = geodesicCoordinates (geodesic, leaves, unreachable);
+    leaf_sum = 0.0;
+    for (std::size_t a = 0; a < leaves.size (); ++a)
+      for (std::size_t b = 0; b < leaves.size (); ++b)
+        if (a != b && x (leaves[a], static_cast<Eigen::Index> (b)) < unreachable)
+          leaf_sum += x (leaves[a], static_cast<Eigen::Index> (b));
+    return x;
+  };
+
+  GeodesicCorrespondence correspondence;
+  if (geodesic_matching)
+    correspondence.setInputSource (coordinatesOf (r, reference_leaf_sum));
+  // Geodesic coordinates locate a vertex only in a piece with two leaves or more; the others
+  // follow closest points alone.
+  const std::vector<int>& component_of = reference.topology ().componentOf ();
+  std::vector<int> leaves_in_component (static_cast<std::size_t> (reference.topology ().componentCount ()), 0);
+  for (const Leaf& leaf : result.leaves)
+    ++leaves_in_component[component_of[leaf.reference_vertex]];
+  std::vector<bool> matchable (static_cast<std::size_t> (n), false);
+  int unmatchable = 0;
+  for (int v = 0; v < n; ++v)
+  {
+    matchable[v] = geodesic_matching && leaves_in_component[component_of[v]] >= 2;
+    unmatchable += matchable[v] ? 0 : 1;
+  }
+  if (geodesic_matching && unmatchable > 0)
+    result.warnings.push_back (std::to_string (unmatchable) + " reference vertices lie in pieces with fewer than 2 "
+                               "leaves: they are aligned by closest points alone");
+
+  ArapDeformation arap;
+  arap.setInputMesh (reference_ptr);
+  std::vector<int> all (static_cast<std::size_t> (n));
+  std::iota (all.begin (), all.end (), 0);
+  arap.setConstraintVertices (all);
+  arap.setConstraintWeight (constraint_weight_);
+  arap.setIterations (arap_iterations_);
+  arap.factorize ();
+  ArapDeformation refine = arap;  // shares the factorisation
+  refine.setIterations (refinement_iterations_);
+
+  double edge_sum = 0.0;
+  for (Eigen::Index e = 0; e < reference.edgeLengths ().size (); ++e)
+    edge_sum += reference.edgeLengths ()[e];
+  const double mean_edge = reference.edgeLengths ().size () > 0 ? edge_sum / reference.edgeLengths ().size () : 0.0;
+
+  std::vector<Vertices> positions (static_cast<std::size_t> (size));
+  result.residuals.assign (static_cast<std::size_t> (size), 0.0);
+  positions[r] = reference.vertices ();
+  reportProgress (progress_, "alignment", ++done, progress_total_);
+
+  SurfaceProjection projection;
+  int heavy_rejection_frames = 0;
+  const auto deformFrame = [&] (int t, const Vertices& guess) {
+    const TriangleMesh& target = sequence[interval.begin + t];
+    projection.setInputMesh (target);
+    Vertices closest;
+    projection.project (guess, closest);
+    Vertices targets = closest;
+    if (geodesic_matching)
+    {
+      double leaf_sum = 0.0;
+      GeodesicCoordinates x = coordinatesOf (t, leaf_sum);
+      if (leaf_sum > 0.0 && reference_leaf_sum > 0.0)
+        x *= reference_leaf_sum / leaf_sum;
+      correspondence.setInputTarget (std::move (x));
+      Eigen::VectorXi match;
+      Eigen::VectorXd distance;
+      // Eqs. (5)-(6), through GeodesicCorrespondence.
+      correspondence.determineCorrespondences (match, distance);
+      std::vector<double> displacement (static_cast<std::size_t> (n));
+      for (int v = 0; v < n; ++v)
+        displacement[v] = (target.vertices ().row (match[v]) - guess.row (v)).norm ();
+      const double distance_limit =
+          rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);
+      const double displacement_limit = rejection_factor_ * std::max (median (displacement), mean_edge);
+      int rejected = 0;
+      for (int v = 0; v < n; ++v)
+      {
+        if (matchable[v] && distance[v] <= distance_limit && displacement[v] <= displacement_limit)
+          targets.row (v) = target.vertices ().row (match[v]);
+        else
+          ++rejected;
+      }
+      if (rejected > n / 2)
+        ++heavy_rejection_frames;
+    }
+    Vertices deformed;
+    arap.deform (targets, deformed, guess);
+    for (int round = 0; round < refinement_rounds_; ++round)
+    {
+      projection.project (deformed, closest);
+      Vertices refined;
+      refine.deform (closest, refined, deformed);
+      deformed = std::move (refined);
+    }
+    result.residuals[t] = projection.meanDistance (deformed);
+    positions[t] = std::move (deformed);
+    reportProgress (progress_, "alignment", ++done, progress_total_);
+  };
+
+  // Outward from the reference, each frame starting from its neighbour's result.
+  for (int t = r + 1; t < size; ++t)
+    deformFrame (t, positions[t - 1]);
+  for (int t = r - 1; t >= 0; --t)
+    deformFrame (t, positions[t + 1]);
+
+  if (heavy_rejection_frames > 0)
+    result.warnings.push_back (std::to_string (heavy_rejection_frames) +
+                               " frames had more than half of their geodesic matches rejected");
+  std::vector<TriangleMesh> meshes;
+  meshes.reserve (static_cast<std::size_t> (size));
+  for (int t = 0; t < size; ++t)
+    meshes.push_back (reference.withVertices (std::move (positions[t])));
+  result.frames = MeshSequence (std::move (meshes));
+  result.deformed = true;
+}
+
+}  // namespace kinematics
+}  // namespace pcl

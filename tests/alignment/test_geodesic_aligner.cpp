@@ -1,0 +1,559 @@
+// Step II end to end on generated bodies: leaf counts (5.1), leaf tracking (eq. 3), and the
+// accuracy bars of issue 4 (correspondence error on re-triangulated fixed-connectivity
+// sequences, distance to the target surface on varying-connectivity ones). The seeds here
+// were not used to choose any parameter.
+#include <pcl/kinematics/alignment/geodesic_aligner.h>
+#include <pcl/kinematics/alignment/leaf_detection.h>
+#include <pcl/kinematics/alignment/surface_projection.h>
+#include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/geodesic/mu_function.h>
+#include <pcl/kinematics/synthetic/articulated_body_generator.h>
+#include <pcl/kinematics/synthetic/primitives.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace pcl::kinematics;
+
+namespace {
+
+constexpr int kResolution = 64;
+// The generator spreads its motion over the whole sequence; the tests take the first kWindow
+// frames of a 60-frame one, so that frame-to-frame motion is that of a 60-frame sweep (3D video
+// is assumed to move little between frames, section 5.1).
+constexpr int kFrames = 60;
+constexpr int kWindow = 16;
+
+synthetic::SyntheticSequence
+generate (const std::string& preset, std::uint64_t seed, bool fixed, double noise = 0.0, int frames = kFrames)
+{
+  synthetic::ArticulatedBodyGenerator generator;
+  generator.setPreset (preset);
+  generator.setFrameCount (frames);
+  generator.setSeed (seed);
+  generator.setResolution (kResolution);
+  generator.setFixedConnectivity (fixed);
+  generator.setNoise (noise);
+  synthetic::SyntheticSequence sequence;
+  generator.generate (sequence);
+  return sequence;
+}
+
+/** The first \a count frames of \a sequence. */
+MeshSequence::Ptr
+window (const synthetic::SyntheticSequence& sequence, int count = kWindow)
+{
+  auto frames = std::make_shared<MeshSequence> ();
+  for (int f = 0; f < std::min (count, sequence.frames.size ()); ++f)
+    frames->addFrame (sequence.frames[f]);
+  return frames;
+}
+
+/** The tips of the ground-truth skeleton: joints with one bone. */
+std::vector<int>
+tipJoints (const Skeleton& skeleton)
+{
+  std::vector<int> tips;
+  for (int j = 0; j < skeleton.jointCount (); ++j)
+    if (skeleton.degree (j) == 1)
+      tips.push_back (j);
+  return tips;
+}
+
+/** A frame re-triangulated independently of the others: one new vertex at a random point
+  * (random barycentric coordinates) of every face, and for every old vertex its ring of
+  * face points triangulated as a fan from a random corner (the dual polygon). No old vertex
+  * survives, and every new vertex lies on the old surface.
+  */
+struct Retriangulated
+{
+  TriangleMesh mesh;
+  std::vector<int> face;                 // old face of each new vertex
+  std::vector<Eigen::Vector3d> weights;  // its barycentric coordinates in that face
+};
+
+Retriangulated
+retriangulate (const TriangleMesh& mesh, std::mt19937& rng)
+{
+  const Faces& faces = mesh.faces ();
+  const int n = mesh.vertexCount ();
+  Retriangulated out;
+  std::uniform_real_distribution<double> uniform (0.15, 1.0);
+  Vertices points (faces.rows (), 3);
+  for (Eigen::Index f = 0; f < faces.rows (); ++f)
+  {
+    Eigen::Vector3d w (uniform (rng), uniform (rng), uniform (rng));
+    w /= w.sum ();
+    points.row (f) = (w[0] * mesh.vertex (faces (f, 0)) + w[1] * mesh.vertex (faces (f, 1)) +
+                      w[2] * mesh.vertex (faces (f, 2)))
+                         .transpose ();
+    out.face.push_back (static_cast<int> (f));
+    out.weights.push_back (w);
+  }
+  // Around vertex v the faces follow each other as (v, a, b) -> (v, b, c): key "a" to the face.
+  std::vector<std::map<int, int>> next_face (static_cast<std::size_t> (n));
+  for (Eigen::Index f = 0; f < faces.rows (); ++f)
+    for (int k = 0; k < 3; ++k)
+      next_face[faces (f, k)][faces (f, (k + 1) % 3)] = static_cast<int> (f);
+  std::vector<Eigen::RowVector3i> triangles;
+  for (int v = 0; v < n; ++v)
+  {
+    if (next_face[v].empty ())
+      continue;
+    std::vector<int> ring;
+    int f = next_face[v].begin ()->second;
+    for (std::size_t guard = 0; guard <= next_face[v].size (); ++guard)
+    {
+      ring.push_back (f);
+      int k = 0;
+      while (faces (f, k) != v)
+        ++k;
+      const auto it = next_face[v].find (faces (f, (k + 2) % 3));
+      if (it == next_face[v].end () || it->second == ring.front ())
+        break;
+      f = it->second;
+    }
+    const int m = static_cast<int> (ring.size ());
+    const int start = std::uniform_int_distribution<int> (0, m - 1) (rng);
+    for (int i = 1; i + 1 < m; ++i)
+      triangles.emplace_back (ring[start], ring[(start + i) % m], ring[(start + i + 1) % m]);
+  }
+  Faces new_faces (static_cast<Eigen::Index> (triangles.size ()), 3);
+  for (std::size_t i = 0; i < triangles.size (); ++i)
+    new_faces.row (static_cast<Eigen::Index> (i)) = triangles[i];
+  out.mesh = TriangleMesh (std::move (points), std::move (new_faces));
+  return out;
+}
+
+double
+percentile (std::vector<double> values, double q)
+{
+  std::sort (values.begin (), values.end ());
+  return values[static_cast<std::size_t> (q * static_cast<double> (values.size () - 1))];
+}
+
+double
+mean (const std::vector<double>& values)
+{
+  double sum = 0.0;
+  for (const double v : values)
+    sum += v;
+  return values.empty () ? 0.0 : sum / static_cast<double> (values.size ());
+}
+
+}  // namespace
+
+// --- 5.1: leaf detection -------------------------------------------------------------------
+
+class LeafCounts : public ::testing::TestWithParam<std::string>
+{};
+
+TEST_P (LeafCounts, EveryTipAndNothingElseInMostFrames)
+{
+  const synthetic::SyntheticSequence sequence = generate (GetParam (), 101, false);
+  const std::vector<int> tips = tipJoints (sequence.ground_truth);
+  const double diagonal = *sequence.ground_truth.bbox_diagonal;
+  LeafDetector detector;
+  int right = 0;
+  const int frame_count = kWindow;
+  for (int f = 0; f < frame_count; ++f)
+  {
+    MuFunction mu_function;
+    mu_function.setInputMesh (sequence.frames[f]);
+    Eigen::VectorXd mu;
+    mu_function.compute (mu);
+    std::vector<LeafCandidate> leaves;
+    detector.detect (sequence.frames[f], mu, leaves);
+    // Each leaf must sit on a different tip: within 8% of the diagonal of a tip joint (the
+    // surface extends past the joint by the limb's radius).
+    std::vector<bool> used (tips.size (), false);
+    bool on_tips = leaves.size () == tips.size ();
+    for (const LeafCandidate& leaf : leaves)
+    {
+      int best = -1;
+      double best_distance = 1e30;
+      for (std::size_t k = 0; k < tips.size (); ++k)
+      {
+        const double d = (sequence.frames[f].vertex (leaf.vertex) - *sequence.ground_truth.positions[f][tips[k]]).norm ();
+        if (d < best_distance)
+        {
+          best_distance = d;
+          best = static_cast<int> (k);
+        }
+      }
+      if (best < 0 || used[best] || best_distance > 0.08 * diagonal)
+        on_tips = false;
+      else
+        used[best] = true;
+    }
+    right += on_tips ? 1 : 0;
+    if (!on_tips)
+      std::printf ("[ figures  ] %s frame %d: %zu leaves for %zu tips\n", GetParam ().c_str (), f, leaves.size (),
+                   tips.size ());
+  }
+  std::printf ("[ figures  ] %s: %zu tips, right leaves in %d of %d frames\n", GetParam ().c_str (), tips.size (), right,
+               frame_count);
+  EXPECT_GE (right, static_cast<int> (std::ceil (0.95 * frame_count)));
+}
+
+INSTANTIATE_TEST_SUITE_P (Presets, LeafCounts, ::testing::Values ("human", "quadruped", "octopus", "snake"));
+
+TEST (LeafDetector, NoiseBumpsAreNotLeaves)
+{
+  // A sphere has one maximum of mu per noise bump; none is prominent enough to be a leaf
+  // except (at most) the global maximum.
+  const TriangleMesh sphere = synthetic::makeIcosphere (1.0, 4);
+  std::mt19937 rng (5);
+  std::normal_distribution<double> normal (0.0, 0.01);
+  Vertices noisy = sphere.vertices ();
+  for (Eigen::Index v = 0; v < noisy.rows (); ++v)
+    noisy.row (v) *= 1.0 + normal (rng);
+  const TriangleMesh mesh = sphere.withVertices (noisy);
+  MuFunction mu_function;
+  mu_function.setInputMesh (mesh);
+  Eigen::VectorXd mu;
+  mu_function.compute (mu);
+  const std::vector<LeafCandidate> maxima = muMaxima (mesh, normalizeMu (mesh, mu));
+  EXPECT_GT (maxima.size (), 5u);  // the bumps are there ...
+  std::vector<LeafCandidate> leaves;
+  LeafDetector ().detect (mesh, mu, leaves);
+  EXPECT_LE (leaves.size (), 1u);  // ... but are not leaves
+}
+
+TEST (LeafDetector, RejectsBadInput)
+{
+  const TriangleMesh sphere = synthetic::makeIcosphere (1.0, 2);
+  std::vector<LeafCandidate> leaves;
+  EXPECT_THROW (LeafDetector ().detect (sphere, Eigen::VectorXd::Ones (3), leaves), KinematicsException);
+  Eigen::VectorXd mu = Eigen::VectorXd::Ones (sphere.vertexCount ());
+  mu[4] = std::nan ("");
+  EXPECT_THROW (LeafDetector ().detect (sphere, mu, leaves), KinematicsException);
+  EXPECT_THROW (LeafDetector ().setRadius (-1.0), KinematicsException);
+  EXPECT_THROW (LeafDetector ().setMinimumProminence (std::nan ("")), KinematicsException);
+}
+
+// --- eq. (3): tracking ---------------------------------------------------------------------
+
+TEST (TrackLeaves, MutualNearestWithAgreeingNormals)
+{
+  const TriangleMesh sphere = synthetic::makeIcosphere (1.0, 3);
+  // The two poles of the sphere: the vertices of largest and smallest z.
+  int top = 0, bottom = 0;
+  for (int v = 0; v < sphere.vertexCount (); ++v)
+  {
+    if (sphere.vertex (v).z () > sphere.vertex (top).z ())
+      top = v;
+    if (sphere.vertex (v).z () < sphere.vertex (bottom).z ())
+      bottom = v;
+  }
+  // Frame 1 is frame 0 shifted a little: both leaves follow. Frame 2 offers only the bottom
+  // pole as a candidate: the top leaf's nearest candidate is then the bottom pole, which is
+  // not mutual (the bottom leaf is nearer to it), so the top leaf is lost at frame 2.
+  Vertices shifted = sphere.vertices ();
+  shifted.col (0).array () += 0.05;
+  const TriangleMesh moved = sphere.withVertices (shifted);
+  const std::vector<const TriangleMesh*> frames = {&sphere, &moved, &moved};
+  const std::vector<LeafTrack> tracks = trackLeaves (frames, {{top, bottom}, {top, bottom}, {bottom}});
+  ASSERT_EQ (tracks.size (), 2u);
+  EXPECT_EQ (tracks[0].lost_at, 2);
+  EXPECT_EQ (tracks[1].lost_at, -1);
+  EXPECT_EQ (tracks[1].vertices, (std::vector<int>{bottom, bottom, bottom}));
+
+  // A candidate whose normal points the other way (the surface turned inside out) is refused.
+  Vertices flipped = sphere.vertices ();
+  flipped.col (2) *= -1.0;  // mirrors the sphere: the top pole's normal now points down
+  const TriangleMesh mirrored (flipped, sphere.faces ());
+  const std::vector<const TriangleMesh*> mirror_frames = {&sphere, &mirrored};
+  const std::vector<LeafTrack> mirror_tracks = trackLeaves (mirror_frames, {{top}, {bottom}});
+  ASSERT_EQ (mirror_tracks.size (), 1u);
+  EXPECT_EQ (mirror_tracks[0].lost_at, 1);
+}
+
+// --- the aligner ---------------------------------------------------------------------------
+
+/** Issue 4, first bar: a fixed-connectivity sequence (so the true correspondence is known)
+  * with every frame re-triangulated independently. The error of a reference vertex is the
+  * distance from its deformed position to where its point of the surface really went.
+  */
+class RetriangulatedCorrespondence : public ::testing::TestWithParam<std::pair<std::string, int>>
+{};
+
+TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
+{
+  const auto [preset, seed] = GetParam ();
+  const synthetic::SyntheticSequence truth = generate (preset, static_cast<std::uint64_t> (seed), true);
+  std::mt19937 rng (static_cast<unsigned> (seed));
+  std::vector<Retriangulated> frames;
+  auto input = std::make_shared<MeshSequence> ();
+  for (int f = 0; f < kWindow; ++f)
+  {
+    frames.push_back (retriangulate (truth.frames[f], rng));
+    input->addFrame (frames.back ().mesh);
+  }
+  ASSERT_FALSE (input->sharesConnectivity ());
+  GeodesicAligner aligner;
+  aligner.setInputSequence (input);
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+  ASSERT_EQ (aligned.size (), 1u);
+  const AlignedInterval& result = aligned[0];
+  for (const std::string& warning : result.warnings)
+    std::printf ("[ warning  ] %s\n", warning.c_str ());
+  EXPECT_TRUE (result.deformed);
+  EXPECT_EQ (result.leaves.size (), tipJoints (truth.ground_truth).size ());
+
+  const double diagonal = truth.frames[0].boundingBoxDiagonal ();
+  const Retriangulated& reference = frames[result.reference_frame];
+  std::vector<double> errors;
+  for (int f = 0; f < kWindow; ++f)
+  {
+    const TriangleMesh& skinned = truth.frames[f];
+    for (int v = 0; v < reference.mesh.vertexCount (); ++v)
+    {
+      const Eigen::RowVector3i corners = skinned.faces ().row (reference.face[v]);
+      const Eigen::Vector3d& w = reference.weights[v];
+      const Eigen::Vector3d where =
+          w[0] * skinned.vertex (corners[0]) + w[1] * skinned.vertex (corners[1]) + w[2] * skinned.vertex (corners[2]);
+      errors.push_back ((result.frames[f].vertex (v) - where).norm () / diagonal);
+    }
+    if (std::getenv ("PCL_KINEMATICS_TEST_VERBOSE"))
+    {
+      std::vector<double> frame_errors (errors.end () - reference.mesh.vertexCount (), errors.end ());
+      std::printf ("[ details  ] frame %d: mean %.3f%% median %.3f%%\n", f, 100.0 * mean (frame_errors),
+                   100.0 * percentile (frame_errors, 0.5));
+    }
+  }
+  std::printf ("[ figures  ] %s seed %d: correspondence error mean %.3f%% median %.3f%% p90 %.3f%% of the diagonal; "
+               "mean residual %.3f%%\n",
+               preset.c_str (), seed, 100.0 * mean (errors), 100.0 * percentile (errors, 0.5),
+               100.0 * percentile (errors, 0.9), 100.0 * mean (result.residuals) / diagonal);
+  EXPECT_LE (mean (errors), 0.01);
+  EXPECT_LE (percentile (errors, 0.5), 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P (Bodies, RetriangulatedCorrespondence,
+                          ::testing::Values (std::make_pair (std::string ("human"), 202),
+                                             std::make_pair (std::string ("quadruped"), 203)));
+
+/** Issue 4, second bar: varying connectivity, the deformed reference against each frame's own
+  * surface, measured independently of the aligner's own residual.
+  */
+class VaryingConnectivity : public ::testing::TestWithParam<std::tuple<std::string, int, double>>
+{};
+
+TEST_P (VaryingConnectivity, DeformedReferenceLiesOnEveryFrame)
+{
+  const auto [preset, seed, noise] = GetParam ();
+  const synthetic::SyntheticSequence sequence = generate (preset, static_cast<std::uint64_t> (seed), false, noise);
+  const MeshSequence::Ptr input = window (sequence);
+  GeodesicAligner aligner;
+  aligner.setInputSequence (input);
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+  ASSERT_EQ (aligned.size (), 1u);
+  const AlignedInterval& result = aligned[0];
+  for (const std::string& warning : result.warnings)
+    std::printf ("[ warning  ] %s\n", warning.c_str ());
+  ASSERT_EQ (result.frames.size (), input->size ());
+  EXPECT_TRUE (result.frames.sharesConnectivity ());
+  const std::size_t tips = tipJoints (sequence.ground_truth).size ();
+  EXPECT_EQ (result.leaves.size (), tips);
+  int right = 0;
+  for (const int count : aligner.getLeafCounts ())
+    right += count == static_cast<int> (tips) ? 1 : 0;
+  EXPECT_GE (right, static_cast<int> (std::ceil (0.95 * input->size ())));
+
+  const double diagonal = sequence.frames[0].boundingBoxDiagonal ();
+  std::vector<double> distances;
+  double worst = 0.0;
+  for (int f = 0; f < input->size (); ++f)
+  {
+    SurfaceProjection projection;
+    projection.setInputMesh ((*input)[f]);
+    const double d = projection.meanDistance (result.frames[f].vertices ()) / diagonal;
+    distances.push_back (d);
+    worst = std::max (worst, d);
+    EXPECT_NEAR (result.residuals[f] / diagonal, d, 1e-9);
+  }
+  std::printf ("[ figures  ] %s seed %d noise %.3f: leaves %zu (right count in %d/%d frames), distance to target "
+               "mean %.3f%% worst frame %.3f%% of the diagonal\n",
+               preset.c_str (), seed, noise, result.leaves.size (), right, input->size (), 100.0 * mean (distances),
+               100.0 * worst);
+  EXPECT_LE (mean (distances), noise > 0.0 ? 0.008 : 0.005);
+  // The reference frame is the input itself.
+  EXPECT_EQ (result.reference_frame, (input->size () - 1) / 2);
+  EXPECT_TRUE (result.frames[result.reference_frame].vertices ().isApprox ((*input)[result.reference_frame].vertices ()));
+}
+
+INSTANTIATE_TEST_SUITE_P (Bodies, VaryingConnectivity,
+                          ::testing::Values (std::make_tuple (std::string ("human"), 303, 0.0),
+                                             std::make_tuple (std::string ("octopus"), 304, 0.0),
+                                             std::make_tuple (std::string ("human"), 305, 0.005),
+                                             std::make_tuple (std::string ("quadruped"), 306, 0.005)));
+
+TEST (GeodesicAligner, SharedConnectivityIsPassedThrough)
+{
+  const synthetic::SyntheticSequence sequence = generate ("quadruped", 404, true);
+  const MeshSequence::Ptr input = window (sequence, 6);
+  ASSERT_TRUE (input->sharesConnectivity ());
+  GeodesicAligner aligner;
+  aligner.setInputSequence (input);
+  aligner.setIntervals ({{0, 2}, {3, 5}});
+  std::vector<Progress> reports;
+  aligner.setProgressCallback ([&] (const Progress& p) { reports.push_back (p); });
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+  ASSERT_EQ (aligned.size (), 2u);
+  for (const AlignedInterval& result : aligned)
+  {
+    EXPECT_FALSE (result.deformed);
+    EXPECT_EQ (result.frames.size (), 3);
+    EXPECT_EQ (result.residuals, std::vector<double> (3, 0.0));
+    for (int i = 0; i < 3; ++i)
+      EXPECT_EQ (result.frames[i].vertices (), (*input)[result.interval.begin + i].vertices ());
+    EXPECT_EQ (result.reference_frame, result.interval.begin + 1);
+    EXPECT_EQ (result.leaves.size (), 6u);
+    for (const Leaf& leaf : result.leaves)
+    {
+      EXPECT_EQ (leaf.track.size (), 3u);
+      EXPECT_EQ (leaf.reference_vertex, leaf.track[1]);
+    }
+  }
+  ASSERT_FALSE (reports.empty ());
+  EXPECT_EQ (reports.back ().stage, "alignment");
+  EXPECT_EQ (reports.back ().done, reports.back ().total);
+}
+
+TEST (GeodesicAligner, ALeafLostMidIntervalIsReportedAndDropped)
+{
+  // In frame 3 the least prominent leaf's extremity is turned into a valley: mu above the
+  // saddle where that extremity joins the rest is mirrored below it, so the tip is no local
+  // maximum there (nor is any other point of that extremity).
+  const synthetic::SyntheticSequence sequence = generate ("human", 405, false);
+  const MeshSequence::Ptr input = window (sequence, 6);
+  std::vector<Eigen::VectorXd> mu;
+  for (int f = 0; f < input->size (); ++f)
+  {
+    MuFunction mu_function;
+    mu_function.setInputMesh ((*input)[f]);
+    mu.emplace_back ();
+    mu_function.compute (mu.back ());
+  }
+  const TriangleMesh& frame = (*input)[3];
+  std::vector<LeafCandidate> leaves;
+  LeafDetector ().detect (frame, mu[3], leaves);
+  ASSERT_EQ (leaves.size (), 5u);
+  LeafCandidate target = leaves.front ();
+  for (const LeafCandidate& leaf : leaves)
+    if (leaf.prominence < target.prominence)
+      target = leaf;
+  const Eigen::VectorXd normalized = normalizeMu (frame, mu[3]);
+  const double saddle = target.mu - target.prominence;
+  // normalized = (mu - min) / max over the one component: the saddle in mu's own units.
+  const double raw_saddle = mu[3].minCoeff () + saddle * mu[3].maxCoeff ();
+  const double reach = 0.3 * frame.boundingBoxDiagonal ();
+  for (int v = 0; v < frame.vertexCount (); ++v)
+    if (normalized[v] > saddle && (frame.vertex (v) - frame.vertex (target.vertex)).norm () < reach)
+      mu[3][v] = raw_saddle - (mu[3][v] - raw_saddle);
+  LeafDetector ().detect (frame, mu[3], leaves);
+  ASSERT_EQ (leaves.size (), 4u);
+  GeodesicAligner aligner;
+  aligner.setInputSequence (input);
+  aligner.setMu (mu);
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+  ASSERT_EQ (aligned.size (), 1u);
+  EXPECT_EQ (aligned[0].leaves.size (), 4u);
+  bool reported = false;
+  for (const std::string& warning : aligned[0].warnings)
+    reported = reported || warning.find ("lost at frame 3") != std::string::npos;
+  EXPECT_TRUE (reported);
+  EXPECT_EQ (aligned[0].frames.size (), 6);
+}
+
+TEST (GeodesicAligner, TooFewLeavesAndPiecesAreDiagnosedNotFatal)
+{
+  // Two spheres side by side that grow a little: no extremity, two pieces per frame.
+  auto input = std::make_shared<MeshSequence> ();
+  for (int f = 0; f < 3; ++f)
+  {
+    const TriangleMesh a = synthetic::makeIcosphere (1.0 + 0.01 * f, 3 + (f % 2));
+    Vertices vertices (2 * a.vertexCount (), 3);
+    vertices.topRows (a.vertexCount ()) = a.vertices ();
+    vertices.bottomRows (a.vertexCount ()) = a.vertices ();
+    vertices.bottomRows (a.vertexCount ()).col (0).array () += 3.0;
+    Faces faces (2 * a.faceCount (), 3);
+    faces.topRows (a.faceCount ()) = a.faces ();
+    faces.bottomRows (a.faceCount ()) = a.faces ().array () + a.vertexCount ();
+    input->addFrame (TriangleMesh (vertices, faces));
+  }
+  GeodesicAligner aligner;
+  aligner.setInputSequence (input);
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+  ASSERT_EQ (aligned.size (), 1u);
+  const AlignedInterval& result = aligned[0];
+  bool few = false, pieces = false;
+  for (const std::string& warning : result.warnings)
+  {
+    few = few || warning.find ("by closest points alone") != std::string::npos;
+    pieces = pieces || warning.find ("2 pieces") != std::string::npos;
+  }
+  EXPECT_TRUE (few);
+  EXPECT_TRUE (pieces);
+  ASSERT_EQ (result.frames.size (), 3);
+  for (int f = 0; f < 3; ++f)
+  {
+    SurfaceProjection projection;
+    projection.setInputMesh ((*input)[f]);
+    EXPECT_LT (projection.meanDistance (result.frames[f].vertices ()), 0.01);
+  }
+}
+
+TEST (GeodesicAligner, RejectsBadInput)
+{
+  GeodesicAligner aligner;
+  std::vector<AlignedInterval> aligned;
+  EXPECT_THROW (aligner.align (aligned), KinematicsException);
+  auto input = std::make_shared<MeshSequence> ();
+  input->addFrame (synthetic::makeIcosphere (1.0, 1));
+  input->addFrame (synthetic::makeIcosphere (1.0, 2));
+  aligner.setInputSequence (input);
+  aligner.setIntervals ({{0, 2}});
+  EXPECT_THROW (aligner.align (aligned), KinematicsException);
+  aligner.setIntervals ({});
+  aligner.setMu ({Eigen::VectorXd::Ones (3)});
+  EXPECT_THROW (aligner.align (aligned), KinematicsException);
+  EXPECT_THROW (aligner.setArapIterations (0), KinematicsException);
+  EXPECT_THROW (aligner.setConstraintWeight (-1.0), KinematicsException);
+  EXPECT_THROW (aligner.setRefinementRounds (-1), KinematicsException);
+  EXPECT_THROW (aligner.setTrackingProminenceRatio (0.0), KinematicsException);
+}
+
+TEST (SurfaceProjection, ClosestPointsOnASphere)
+{
+  const TriangleMesh sphere = synthetic::makeIcosphere (1.0, 4);
+  SurfaceProjection projection;
+  projection.setInputMesh (sphere);
+  Vertices points (3, 3);
+  points << 0.0, 0.0, 2.0, 0.3, -0.2, 0.1, 0.577, 0.577, 0.577;
+  Vertices closest;
+  Eigen::VectorXd distances;
+  projection.project (points, closest, &distances);
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_NEAR (closest.row (i).norm (), 1.0, 2e-3);
+    EXPECT_NEAR (distances[i], std::abs (points.row (i).norm () - 1.0), 2e-3);
+  }
+  const Eigen::Vector3d q = closestPointOnTriangle (Eigen::Vector3d (0.25, 0.25, 1.0), Eigen::Vector3d::Zero (),
+                                                    Eigen::Vector3d::UnitX (), Eigen::Vector3d::UnitY ());
+  EXPECT_TRUE (q.isApprox (Eigen::Vector3d (0.25, 0.25, 0.0)));
+}
