@@ -41,18 +41,19 @@ struct AnnulusRange
 class ConeMotion
 {
 public:
-  ConeMotion (const MeshSequence& frames, const Cone& cone, RigidFitMethod method, double floor_per_vertex)
-    : frames_ (frames), cone_ (cone), method_ (method), floor_per_vertex_ (floor_per_vertex)
+  ConeMotion (const MeshSequence& frames, const Cone& cone, RigidFitMethod method, double floor_per_vertex,
+              int frame_step)
+    : frames_ (frames), cone_ (cone), method_ (method), floor_per_vertex_ (floor_per_vertex), step_ (frame_step)
   {
     const int annuli = cone.annulusCount ();
-    const int pairs = std::max (0, frames.size () - 1);
+    const int pairs = std::max (0, frames.size () - step_);
     moments_.assign (static_cast<std::size_t> (annuli), std::vector<PointPairMoments> (static_cast<std::size_t> (pairs)));
     self_.assign (static_cast<std::size_t> (annuli), std::vector<double> (static_cast<std::size_t> (pairs), 0.0));
     for (int k = 0; k < annuli; ++k)
       for (int p = 0; p < pairs; ++p)
       {
         const Vertices& from = frames[p].vertices ();
-        const Vertices& to = frames[p + 1].vertices ();
+        const Vertices& to = frames[p + step_].vertices ();
         const std::vector<int>& annulus = cone.annuli[k];
         moments_[k][p] = pairMoments (from, to, annulus);
         RigidMotion own = fitRigidMotion (moments_[k][p]);
@@ -66,46 +67,65 @@ public:
   double
   averagedMerge (int first, int k)
   {
-    const auto key = std::make_pair (first, k);
-    const auto found = memo_.find (key);
-    if (found != memo_.end ())
-      return found->second;
-    const std::vector<int>& annulus = cone_.annuli[k];
-    const double floor = floor_per_vertex_ * static_cast<double> (annulus.size ());
-    const int pairs = static_cast<int> (self_[k].size ());
-    std::vector<double> merge (static_cast<std::size_t> (pairs));
-    std::vector<int> cluster_vertices;
-    if (method_ == RigidFitMethod::SumOfNorms)
-      for (int a = first; a < k; ++a)
-        cluster_vertices.insert (cluster_vertices.end (), cone_.annuli[a].begin (), cone_.annuli[a].end ());
-    for (int p = 0; p < pairs; ++p)
-    {
-      const Vertices& from = frames_[p].vertices ();
-      const Vertices& to = frames_[p + 1].vertices ();
-      PointPairMoments cluster;
-      for (int a = first; a < k; ++a)
-        cluster += moments_[a][p];
-      RigidMotion motion = fitRigidMotion (cluster);
-      if (method_ == RigidFitMethod::SumOfNorms)
-        motion = fitRigidMotionSumOfNorms (from, to, cluster_vertices, motion);
-      merge[p] = mergeError (castError (from, to, annulus, motion), self_[k][p], floor);
-    }
-    const double average = averagedMergeError (merge);
-    memo_.emplace (key, average);
-    return average;
+    return memoised (forward_, first, k, k, first, k);
+  }
+
+  /** Eq. (12) of annulus k - 1 against annulus k alone (the test read backwards). */
+  double
+  averagedMergeBackward (int k)
+  {
+    return memoised (backward_, k - 1, k, k - 1, k, k + 1);
   }
 
   int
   annulusCount () const { return cone_.annulusCount (); }
 
 private:
+  /** The averaged merge-error of annulus \a tested moved by the motion of annuli
+    * cluster_first .. cluster_end - 1, memoised in \a memo under (key_a, key_b).
+    */
+  double
+  memoised (std::map<std::pair<int, int>, double>& memo, int key_a, int key_b, int tested, int cluster_first,
+            int cluster_end)
+  {
+    const auto key = std::make_pair (key_a, key_b);
+    const auto found = memo.find (key);
+    if (found != memo.end ())
+      return found->second;
+    const std::vector<int>& annulus = cone_.annuli[tested];
+    const double floor = floor_per_vertex_ * static_cast<double> (annulus.size ());
+    const int pairs = static_cast<int> (self_[tested].size ());
+    std::vector<double> merge (static_cast<std::size_t> (pairs));
+    std::vector<int> cluster_vertices;
+    if (method_ == RigidFitMethod::SumOfNorms)
+      for (int a = cluster_first; a < cluster_end; ++a)
+        cluster_vertices.insert (cluster_vertices.end (), cone_.annuli[a].begin (), cone_.annuli[a].end ());
+    for (int p = 0; p < pairs; ++p)
+    {
+      const Vertices& from = frames_[p].vertices ();
+      const Vertices& to = frames_[p + step_].vertices ();
+      PointPairMoments cluster;
+      for (int a = cluster_first; a < cluster_end; ++a)
+        cluster += moments_[a][p];
+      RigidMotion motion = fitRigidMotion (cluster);
+      if (method_ == RigidFitMethod::SumOfNorms)
+        motion = fitRigidMotionSumOfNorms (from, to, cluster_vertices, motion);
+      merge[p] = mergeError (castError (from, to, annulus, motion), self_[tested][p], floor);
+    }
+    const double average = averagedMergeError (merge);
+    memo.emplace (key, average);
+    return average;
+  }
+
   const MeshSequence& frames_;
   const Cone& cone_;
   RigidFitMethod method_;
   double floor_per_vertex_;
+  int step_;
   std::vector<std::vector<PointPairMoments>> moments_;
   std::vector<std::vector<double>> self_;
-  std::map<std::pair<int, int>, double> memo_;
+  std::map<std::pair<int, int>, double> forward_;
+  std::map<std::pair<int, int>, double> backward_;
 };
 
 /** Section 6.1.2.3: from A^0 outward, merge A^k into the current cluster while its averaged
@@ -113,7 +133,7 @@ private:
   * Fills merge_errors (NaN for the annuli that start a cluster).
   */
 std::vector<AnnulusRange>
-clusterAnnuli (ConeMotion& motion, double theta_r, std::vector<double>* merge_errors)
+clusterAnnuli (ConeMotion& motion, double theta_r, bool symmetric_seed, std::vector<double>* merge_errors)
 {
   const int count = motion.annulusCount ();
   if (merge_errors)
@@ -128,7 +148,10 @@ clusterAnnuli (ConeMotion& motion, double theta_r, std::vector<double>* merge_er
       clusters.push_back ({first, count - 1});
       break;
     }
-    const double merge = motion.averagedMerge (first, k);
+    double merge = motion.averagedMerge (first, k);
+    // A lone seed has no motion of its own to cast yet: the pair may also merge read backwards.
+    if (symmetric_seed && k == first + 1 && first > 0)
+      merge = std::min (merge, motion.averagedMergeBackward (k));
     if (merge_errors)
       (*merge_errors)[k] = merge;
     if (merge < theta_r)
@@ -246,6 +269,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     throw KinematicsException ("kinematic cones: the annulus width fraction must be in (0, 1]");
   if (!(noise_floor_ > 0.0) || !std::isfinite (noise_floor_))
     throw KinematicsException ("kinematic cones: the noise floor must be positive (it guards eq. 11 against 0 / 0)");
+  if (frame_step_ < 1)
+    throw KinematicsException ("kinematic cones: the frame step must be at least 1");
   if (!(merge_threshold_ > 0.0))
     throw KinematicsException ("kinematic cones: the merge threshold must be positive");
 
@@ -274,7 +299,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       work[i].cones.push_back (partitionCone (reference, distances, leaf.reference_vertex, width, min_piece_vertices_));
     }
     for (const Cone& cone : work[i].cones)
-      work[i].motions.push_back (std::make_unique<ConeMotion> (interval.frames, cone, fit_method_, floor_per_vertex));
+      work[i].motions.push_back (std::make_unique<ConeMotion> (
+          interval.frames, cone, fit_method_, floor_per_vertex, std::min (frame_step_, std::max (1, interval.frames.size () - 1))));
     reportProgress (progress_, "cones", i + 1, intervals_.size ());
   }
 
@@ -292,7 +318,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       ThresholdScore score{theta, 0};
       for (IntervalWork& w : work)
         for (auto& motion : w.motions)
-          score.clustered_sub_surfaces += countClustered (clusterAnnuli (*motion, theta, nullptr));
+          score.clustered_sub_surfaces += countClustered (clusterAnnuli (*motion, theta, symmetric_seed_, nullptr));
       result.sweep.push_back (score);
       const bool better = score.clustered_sub_surfaces > best ||
                           (score.clustered_sub_surfaces == best &&
@@ -323,7 +349,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       cone.leaf_vertex = w.cones[c].leaf_vertex;
       cone.leaf_position = reference.vertex (cone.leaf_vertex);
       cone.cone = w.cones[c];
-      const std::vector<AnnulusRange> clusters = clusterAnnuli (*w.motions[c], result.theta_r, &cone.merge_errors);
+      const std::vector<AnnulusRange> clusters = clusterAnnuli (*w.motions[c], result.theta_r, symmetric_seed_, &cone.merge_errors);
       cone.cluster_of_annulus.assign (static_cast<std::size_t> (cone.cone.annulusCount ()), 0);
       for (std::size_t k = 0; k < clusters.size (); ++k)
         for (int a = clusters[k].first; a <= clusters[k].last; ++a)

@@ -118,6 +118,28 @@ public:
   RigidFitMethod
   getRigidFitMethod () const { return fit_method_; }
 
+  /** \brief Frames compared by the rigid motions: t and t + step (default 1, the paper's
+    * consecutive frames). Wider steps see larger motions against the same per-frame noise;
+    * an interval shorter than the step uses its first and last frames.
+    */
+  void
+  setFrameStep (int step) { frame_step_ = step; }
+
+  /** \brief Frames compared by the rigid motions: t and t + step. */
+  int
+  getFrameStep () const { return frame_step_; }
+
+  /** \brief Whether a cluster restarted after a non-rigid annulus (a lone seed) also merges
+    * its next annulus when the test passes read backwards, the seed cast by the next annulus'
+    * motion (default false: the paper's one-way test). See doc in the .cpp.
+    */
+  void
+  setSymmetricSeedTest (bool symmetric) { symmetric_seed_ = symmetric; }
+
+  /** \brief Whether a lone seed is tested both ways. */
+  bool
+  getSymmetricSeedTest () const { return symmetric_seed_; }
+
   /** \brief Geodesic distances for the annuli (default FastMarching, the smoother rings). */
   void
   setGeodesicMethod (GeodesicMethod method) { geodesic_method_ = method; }
@@ -158,6 +180,8 @@ private:
   RigidFitMethod fit_method_ = RigidFitMethod::LeastSquares;
   GeodesicMethod geodesic_method_ = GeodesicMethod::FastMarching;
   int min_piece_vertices_ = 3;
+  int frame_step_ = 1;
+  bool symmetric_seed_ = false;
   ProgressCallback progress_;
 };
 
