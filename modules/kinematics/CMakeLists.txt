@@ -17,5 +17,6 @@ pcl_kinematics_add_module(kinematics
     src/merge_error.cpp
     src/kinematic_cone_estimator.cpp
     src/bone_length_optimizer.cpp
+    src/joint_tree.cpp
   PUBLIC_DEPS pcl_kinematics::geodesic
   PRIVATE_DEPS Ceres::ceres)
