@@ -1,17 +1,21 @@
 // kinematic_estimate: a mesh sequence in, its kinematic structure out (Steps I-III of
-// Mukasa et al. 2014). Stages implemented so far: load, topology (Step I).
+// Mukasa et al. 2014). Stages implemented so far: load, topology (Step I), alignment (Step II).
 #include "run_report.h"
 
 #include <app_main.h>
 #include <progress_bar.h>
 
+#include <pcl/kinematics/alignment/geodesic_aligner.h>
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/io/sequence_io.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/topology/topology_segmenter.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <thread>
 
 using namespace pcl::kinematics;
@@ -28,7 +32,7 @@ struct Options
 {
   std::string input;
   std::string output;
-  std::string stop_after = "topology";
+  std::string stop_after = "alignment";
   int threads = 0;
   bool quiet = false;
   // Step I
@@ -41,6 +45,12 @@ struct Options
   double drop_ratio = TopologySegmenter ().getDropRatio ();
   int baseline_window = TopologySegmenter ().getBaselineWindow ();
   bool topology_signature = TopologySegmenter ().getUseTopologySignature ();
+  // Step II
+  double leaf_radius = LeafDetector ().getRadius ();
+  double leaf_prominence = LeafDetector ().getMinimumProminence ();
+  int arap_iterations = GeodesicAligner ().getArapIterations ();
+  double constraint_weight = GeodesicAligner ().getConstraintWeight ();
+  int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
 };
 
 const std::map<std::string, MuMethod> kMuMethods = {{"sampled", MuMethod::Sampled}, {"exact", MuMethod::Exact}};
@@ -104,7 +114,7 @@ describeSequence (const MeshSequence& sequence, apps::RunReport& report)
 
 std::vector<Interval>
 runTopology (const MeshSequence::ConstPtr& sequence, const Options& options, apps::ProgressBar& bar,
-             apps::RunReport& report)
+             apps::RunReport& report, std::vector<Eigen::VectorXd>& mu)
 {
   report.beginStage ("topology");
   TopologySegmenter segmenter;
@@ -141,7 +151,91 @@ runTopology (const MeshSequence::ConstPtr& sequence, const Options& options, app
   for (const TopologySignature& signature : segmenter.getSignatures ())
     signatures.push_back ({{"components", signature.components}, {"genus", signature.genus}});
   json["topology_signatures"] = signatures;
+  mu = segmenter.getMu ();
   return intervals;
+}
+
+nlohmann::json
+point (const Eigen::Vector3d& p)
+{
+  return nlohmann::json::array ({p.x (), p.y (), p.z ()});
+}
+
+/** Step II: the aligned meshes as DIR/aligned/frame_NNNN.ply (one per input frame) and the
+  * "alignment" section of the report. */
+void
+runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval>& intervals,
+              std::vector<Eigen::VectorXd> mu, const Options& options, apps::ProgressBar& bar,
+              apps::RunReport& report)
+{
+  report.beginStage ("alignment");
+  GeodesicAligner aligner;
+  aligner.setInputSequence (sequence);
+  aligner.setIntervals (intervals);
+  aligner.setMu (std::move (mu));
+  aligner.setLeafRadius (options.leaf_radius);
+  aligner.setLeafProminence (options.leaf_prominence);
+  aligner.setArapIterations (options.arap_iterations);
+  aligner.setConstraintWeight (options.constraint_weight);
+  aligner.setRefinementRounds (options.refinement_rounds);
+  aligner.setProgressCallback (bar.callback ());
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+
+  // One PLY per input frame; earlier runs' frames beyond this sequence are removed.
+  const std::filesystem::path folder = std::filesystem::path (options.output) / "aligned";
+  std::filesystem::create_directories (folder);
+  const std::regex frame_name ("frame_[0-9]+\\.ply");
+  for (const auto& entry : std::filesystem::directory_iterator (folder))
+    if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), frame_name))
+      std::filesystem::remove (entry.path ());
+  for (const AlignedInterval& result : aligned)
+    for (int f = result.interval.begin; f <= result.interval.end; ++f)
+    {
+      char name[32];
+      std::snprintf (name, sizeof (name), "frame_%04d.ply", f);
+      io::saveMesh ((folder / name).string (), result.frames[f - result.interval.begin]);
+    }
+
+  nlohmann::json& json = report.json ();
+  json["parameters"]["alignment"] = {{"leaf_radius", options.leaf_radius},
+                                     {"leaf_prominence", options.leaf_prominence},
+                                     {"arap_iterations", options.arap_iterations},
+                                     {"constraint_weight", options.constraint_weight},
+                                     {"refinement_rounds", options.refinement_rounds}};
+  nlohmann::json section;
+  section["folder"] = "aligned";
+  section["leaf_counts"] = aligner.getLeafCounts ();
+  section["intervals"] = nlohmann::json::array ();
+  const MeshSequence& input = *sequence;
+  for (const AlignedInterval& result : aligned)
+  {
+    nlohmann::json entry;
+    entry["interval"] = {result.interval.begin, result.interval.end};
+    entry["reference_frame"] = result.reference_frame;
+    entry["deformed"] = result.deformed;
+    entry["vertex_count"] = result.frames.empty () ? 0 : result.frames[0].vertexCount ();
+    entry["leaf_count"] = result.leaves.size ();
+    nlohmann::json leaves = nlohmann::json::array ();
+    for (const Leaf& leaf : result.leaves)
+    {
+      nlohmann::json positions = nlohmann::json::array ();
+      for (std::size_t i = 0; i < leaf.track.size (); ++i)
+        positions.push_back (point (input[result.interval.begin + static_cast<int> (i)].vertex (leaf.track[i])));
+      leaves.push_back ({{"reference_vertex", leaf.reference_vertex},
+                         {"reference_position", point (input[result.reference_frame].vertex (leaf.reference_vertex))},
+                         {"track", leaf.track},
+                         {"positions", positions}});
+    }
+    entry["leaves"] = leaves;
+    entry["residuals"] = result.residuals;
+    entry["warnings"] = result.warnings;
+    section["intervals"].push_back (entry);
+    for (const std::string& warning : result.warnings)
+      report.warn ("alignment, interval [" + std::to_string (result.interval.begin) + ", " +
+                   std::to_string (result.interval.end) + "]: " + warning);
+  }
+  json["alignment"] = section;
 }
 
 int
@@ -153,7 +247,10 @@ run (const Options& options)
 
   const MeshSequence::ConstPtr sequence = loadInput (options, bar, report);
   describeSequence (*sequence, report);
-  runTopology (sequence, options, bar, report);
+  std::vector<Eigen::VectorXd> mu;
+  const std::vector<Interval> intervals = runTopology (sequence, options, bar, report, mu);
+  if (options.stop_after != "topology")
+    runAlignment (sequence, intervals, std::move (mu), options, bar, report);
   bar.finish ();
 
   std::filesystem::create_directories (options.output);
@@ -179,7 +276,7 @@ main (int argc, char** argv)
                   "a built-in synthetic human (40 frames, seed 1, a hand touching the body)");
   app.add_option ("-o,--output", options.output, "Folder for report.json and the results")->required ();
   app.add_option ("--stop-after", options.stop_after, "Last stage to run")
-      ->check (CLI::IsMember ({"topology"}))
+      ->check (CLI::IsMember ({"topology", "alignment"}))
       ->capture_default_str ();
   app.add_option ("--threads", options.threads, "Worker threads (0: all cores)")
       ->check (CLI::NonNegativeNumber)
@@ -222,5 +319,27 @@ main (int argc, char** argv)
                   "Also cut where a frame's components or genus change (beyond the paper)")
       ->capture_default_str ()
       ->group (step1);
+  auto* step2 = "Step II (alignment)";
+  app.add_option ("--leaf-radius", options.leaf_radius,
+                  "A leaf is the largest mu within this geodesic radius (fraction of sqrt(area))")
+      ->check (CLI::Range (0.0, 10.0))
+      ->capture_default_str ()
+      ->group (step2);
+  app.add_option ("--leaf-prominence", options.leaf_prominence, "Smallest prominence of a leaf in normalised mu")
+      ->check (CLI::Range (0.0, 1.0))
+      ->capture_default_str ()
+      ->group (step2);
+  app.add_option ("--arap-iterations", options.arap_iterations, "ARAP iterations per frame with the geodesic matches")
+      ->check (CLI::Range (1, 100000))
+      ->capture_default_str ()
+      ->group (step2);
+  app.add_option ("--constraint-weight", options.constraint_weight, "ARAP constraint weight lambda")
+      ->check (CLI::Range (1e-9, 1e9))
+      ->capture_default_str ()
+      ->group (step2);
+  app.add_option ("--refinement-rounds", options.refinement_rounds, "Closest-point ARAP rounds after the geodesic one")
+      ->check (CLI::Range (0, 1000))
+      ->capture_default_str ()
+      ->group (step2);
   return apps::runApp (app, argc, argv, [&] { return run (options); });
 }
