@@ -399,3 +399,123 @@ TEST (KinematicConeEstimator, RejectsBadInput)
   EXPECT_THROW (estimator.estimate (result), KinematicsException);
   EXPECT_THROW (estimator.setMergeThresholdSweep (2.0, 1.0, 0.1), KinematicsException);
 }
+
+namespace {
+
+/** Two contiguous intervals cut from one fixed-connectivity sequence (so vertex v is the same
+  * surface point in both), frames 0-11 and 12-23.
+  */
+std::vector<AlignedInterval::ConstPtr>
+twoIntervals (const Scenario& s, std::vector<Leaf> second_leaves)
+{
+  std::vector<AlignedInterval::ConstPtr> out;
+  for (int half = 0; half < 2; ++half)
+  {
+    auto interval = std::make_shared<AlignedInterval> ();
+    interval->interval = Interval{half * kFrames / 2, (half + 1) * kFrames / 2 - 1};
+    interval->reference_frame = interval->interval.begin + kFrames / 4;
+    std::vector<TriangleMesh> frames;
+    for (int f = interval->interval.begin; f <= interval->interval.end; ++f)
+      frames.push_back (s.interval->frames[f]);
+    interval->frames = MeshSequence (frames);
+    interval->leaves = half == 0 ? s.interval->leaves : second_leaves;
+    for (Leaf& leaf : interval->leaves)
+      leaf.track.assign (static_cast<std::size_t> (kFrames / 2), leaf.reference_vertex);
+    out.push_back (interval);
+  }
+  return out;
+}
+
+const KinematicCone*
+coneOfTrack (const IntervalCones& cones, int track)
+{
+  for (const KinematicCone& cone : cones.cones)
+    if (cone.track == track)
+      return &cone;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST (KinematicConeEstimator, ALostConeIsMappedIntoTheIntervalAndSharesItsLabels)
+{
+  const Scenario s = makeScenario ("human", 204, 0.0);
+  // The second interval misses leaf 1 (as when a hand touches the body and its tip is gone).
+  std::vector<Leaf> second = s.interval->leaves;
+  second.erase (second.begin () + 1);
+  KinematicConeEstimator estimator;
+  configure (estimator);
+  estimator.setInputIntervals (twoIntervals (s, second));
+  KinematicConeResult result;
+  estimator.estimate (result);
+  ASSERT_EQ (result.intervals.size (), 2u);
+  const IntervalCones& first = result.intervals[0];
+  const IntervalCones& later = result.intervals[1];
+  ASSERT_EQ (first.cones.size (), s.interval->leaves.size ());
+  ASSERT_EQ (later.cones.size (), s.interval->leaves.size ()) << "the lost cone is mapped in";
+  const KinematicCone& lost = first.cones[1];
+  const KinematicCone* mapped = coneOfTrack (later, lost.track);
+  ASSERT_NE (mapped, nullptr);
+  EXPECT_TRUE (mapped->mapped);
+  EXPECT_EQ (mapped->leaf, -1);
+  // Same connectivity in both intervals: the mapped annuli are nearly the same vertices (the
+  // nearest vertex one frame later is sometimes a neighbour, so an annulus may shift by one).
+  ASSERT_GE (mapped->cone.annulusCount (), lost.cone.annulusCount () - 1);
+  std::vector<int> annulus_of (static_cast<std::size_t> (s.interval->frames[0].vertexCount ()), -100);
+  int original = 0, mapped_count = 0, close = 0;
+  for (int k = 0; k < lost.cone.annulusCount (); ++k)
+    for (int v : lost.cone.annuli[k])
+    {
+      annulus_of[v] = k;
+      ++original;
+    }
+  for (int k = 0; k < mapped->cone.annulusCount (); ++k)
+    for (int v : mapped->cone.annuli[k])
+    {
+      ++mapped_count;
+      close += std::abs (annulus_of[v] - k) <= 1;
+    }
+  EXPECT_GT (close, 0.95 * mapped_count);
+  EXPECT_NEAR (mapped_count, original, 0.1 * original);
+  // Every matched or mapped pair of cones has the same kinds annulus by annulus (label transfer).
+  for (const KinematicCone& cone : first.cones)
+  {
+    const KinematicCone* other = coneOfTrack (later, cone.track);
+    ASSERT_NE (other, nullptr) << "track " << cone.track;
+    auto kindAt = [] (const KinematicCone& c, int k) {
+      for (const ConeArea& area : c.areas)
+        if (k >= area.first_annulus && k <= area.last_annulus)
+          return area.kind;
+      return AreaKind::Rigid;
+    };
+    const int shared = std::min (cone.cone.annulusCount (), other->cone.annulusCount ());
+    for (int k = 0; k < shared; ++k)
+      EXPECT_EQ (kindAt (cone, k), kindAt (*other, k)) << "track " << cone.track << " annulus " << k;
+  }
+}
+
+TEST (KinematicConeEstimator, AnErroneousConeIsRejectedAndReplacedByTheMappedOne)
+{
+  const Scenario s = makeScenario ("human", 205, 0.0);
+  const Skeleton& gt = s.sequence.ground_truth;
+  // In the second interval leaf 1 sits on the middle of its limb instead of the tip (farther
+  // than eq. 7's theta from where the tip was): its cone is a stub of one or two annuli.
+  const int tip = s.tip_joints[1];
+  const int mid = gt.joints[gt.joints[tip].parent].parent;  // two joints up from the tip
+  const int reference = kFrames / 2 + kFrames / 4;
+  std::vector<Leaf> second = s.interval->leaves;
+  second[1].reference_vertex = nearestVertex (s.interval->frames[reference], *gt.positions[reference][mid]);
+  KinematicConeEstimator estimator;
+  configure (estimator);
+  estimator.setInputIntervals (twoIntervals (s, second));
+  KinematicConeResult result;
+  estimator.estimate (result);
+  const IntervalCones& first = result.intervals[0];
+  const IntervalCones& later = result.intervals[1];
+  EXPECT_TRUE (first.rejected_leaves.empty ());
+  ASSERT_EQ (later.rejected_leaves, std::vector<int> ({1}));
+  const KinematicCone* mapped = coneOfTrack (later, first.cones[1].track);
+  ASSERT_NE (mapped, nullptr);
+  EXPECT_TRUE (mapped->mapped);
+  EXPECT_EQ (later.cones.size (), first.cones.size ());
+}

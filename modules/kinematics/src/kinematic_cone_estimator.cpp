@@ -4,6 +4,8 @@
 #include <pcl/kinematics/kinematics/merge_error.h>
 
 #include <algorithm>
+#include <deque>
+#include <numeric>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -176,39 +178,6 @@ countClustered (const std::vector<AnnulusRange>& clusters)
   return clustered;
 }
 
-/** One-annulus clusters are non-rigid, merged with their contiguous one-annulus neighbours
-  * into one area; the others are rigid. The leaf's cluster is rigid even when it holds A^0
-  * alone: clustering assumes A^0 rigid (section 6.1.2.3).
-  */
-std::vector<ConeArea>
-areasOf (const std::vector<AnnulusRange>& clusters, const Cone& cone, int& next_label)
-{
-  std::vector<ConeArea> areas;
-  for (std::size_t c = 0; c < clusters.size (); ++c)
-  {
-    const bool non_rigid = c > 0 && clusters[c].first == clusters[c].last;
-    const AreaKind kind = non_rigid ? AreaKind::NonRigid : AreaKind::Rigid;
-    if (non_rigid && !areas.empty () && areas.back ().kind == AreaKind::NonRigid)
-      areas.back ().last_annulus = clusters[c].last;
-    else
-    {
-      ConeArea area;
-      area.kind = kind;
-      area.first_annulus = clusters[c].first;
-      area.last_annulus = clusters[c].last;
-      areas.push_back (area);
-    }
-  }
-  for (ConeArea& area : areas)
-  {
-    area.label = next_label++;
-    for (int k = area.first_annulus; k <= area.last_annulus; ++k)
-      area.vertices.insert (area.vertices.end (), cone.annuli[k].begin (), cone.annuli[k].end ());
-    std::sort (area.vertices.begin (), area.vertices.end ());
-  }
-  return areas;
-}
-
 void
 validateInterval (const AlignedInterval& interval, int index)
 {
@@ -236,9 +205,164 @@ validateInterval (const AlignedInterval& interval, int index)
 struct IntervalWork
 {
   const AlignedInterval* input = nullptr;
-  std::vector<Cone> cones;
+  /** A deque: ConeMotion keeps references to its cone while mapped cones are appended. */
+  std::deque<Cone> cones;
   std::vector<std::unique_ptr<ConeMotion>> motions;
+  /** Per cone: the leaf index (-1 for a cone mapped from a contiguous interval). */
+  std::vector<int> leaf_of;
+  /** Per cone: the id shared by matched cones across intervals. */
+  std::vector<int> track;
+  /** Per cone: rejected as erroneous (eq. 7). */
+  std::vector<bool> rejected;
 };
+
+const TriangleMesh&
+referenceOf (const AlignedInterval& interval)
+{
+  return interval.frames[interval.reference_frame - interval.interval.begin];
+}
+
+/** Section 6.1.1.2: mutual nearest leaves at the boundary frames, the last frame of \a a and
+  * the first of \a b. Unlike section 5.1's tracking, normals are not compared: eq. (7) judges
+  * the pairs, and an erroneous leaf (on the side of a limb) has a normal unlike the tip's.
+  * Returns (cone in a, cone in b).
+  */
+std::vector<std::pair<int, int>>
+matchLeaves (const IntervalWork& a, const IntervalWork& b)
+{
+  const TriangleMesh& end = a.input->frames[a.input->frames.size () - 1];
+  const TriangleMesh& begin = b.input->frames[0];
+  auto nearest = [] (const TriangleMesh& from_mesh, int from_vertex, const TriangleMesh& to_mesh,
+                     const IntervalWork& to) {
+    int best = -1;
+    double best_distance = std::numeric_limits<double>::infinity ();
+    for (std::size_t c = 0; c < to.cones.size (); ++c)
+    {
+      if (to.leaf_of[c] < 0 || to.rejected[c])
+        continue;
+      const int v = to.cones[c].leaf_vertex;
+      const double d = (from_mesh.vertex (from_vertex) - to_mesh.vertex (v)).norm ();
+      if (d < best_distance)
+      {
+        best_distance = d;
+        best = static_cast<int> (c);
+      }
+    }
+    return best;
+  };
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t c = 0; c < a.cones.size (); ++c)
+  {
+    if (a.leaf_of[c] < 0 || a.rejected[c])
+      continue;
+    const int m = nearest (end, a.cones[c].leaf_vertex, begin, b);
+    if (m >= 0 && nearest (begin, b.cones[m].leaf_vertex, end, a) == static_cast<int> (c))
+      pairs.emplace_back (static_cast<int> (c), m);
+  }
+  return pairs;
+}
+
+/** Section 6.1.1.4, eq. (8): the cone \a cone of interval \a from carried onto interval \a to
+  * across their boundary frames. Each vertex of the target boundary frame takes the annulus of
+  * its nearest source vertex among those with agreeing normals (eq. 8's epsilon), when that
+  * vertex is in the cone. \a forward: from is before to.
+  */
+Cone
+mapCone (const Cone& cone, const AlignedInterval& from, const AlignedInterval& to, bool forward)
+{
+  const TriangleMesh& source = forward ? from.frames[from.frames.size () - 1] : from.frames[0];
+  const TriangleMesh& target = forward ? to.frames[0] : to.frames[to.frames.size () - 1];
+  std::vector<int> annulus_of (static_cast<std::size_t> (source.vertexCount ()), -1);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant (std::numeric_limits<double>::infinity ());
+  Eigen::Vector3d hi = -lo;
+  for (int k = 0; k < cone.annulusCount (); ++k)
+    for (int v : cone.annuli[k])
+    {
+      annulus_of[v] = k;
+      lo = lo.cwiseMin (source.vertex (v));
+      hi = hi.cwiseMax (source.vertex (v));
+    }
+  // Only target vertices near the cone can map into it.
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant (cone.width);
+  lo -= margin;
+  hi += margin;
+  Cone mapped;
+  mapped.width = cone.width;
+  mapped.ends_at_branch = cone.ends_at_branch;
+  mapped.annuli.resize (cone.annuli.size ());
+  double leaf_distance = std::numeric_limits<double>::infinity ();
+  const Eigen::Vector3d leaf = source.vertex (cone.leaf_vertex);
+  for (int v = 0; v < target.vertexCount (); ++v)
+  {
+    const Eigen::Vector3d p = target.vertex (v);
+    if ((p.array () < lo.array ()).any () || (p.array () > hi.array ()).any ())
+      continue;
+    // Eq. (8): epsilon (v, U), the nearest source vertex, normals agreeing.
+    int best = -1;
+    double best_distance = std::numeric_limits<double>::infinity ();
+    for (int u = 0; u < source.vertexCount (); ++u)
+    {
+      const double d = (source.vertices ().row (u) - target.vertices ().row (v)).squaredNorm ();
+      if (d < best_distance && source.vertexNormals ().row (u).dot (target.vertexNormals ().row (v)) > 0.0)
+      {
+        best_distance = d;
+        best = u;
+      }
+    }
+    if (best >= 0 && annulus_of[best] >= 0)
+      mapped.annuli[annulus_of[best]].push_back (v);
+    if ((p - leaf).norm () < leaf_distance)
+    {
+      leaf_distance = (p - leaf).norm ();
+      mapped.leaf_vertex = v;
+    }
+  }
+  while (!mapped.annuli.empty () && mapped.annuli.back ().empty ())
+    mapped.annuli.pop_back ();
+  return mapped;
+}
+
+/** The annulus flags of a clustering: one-annulus clusters other than the leaf's are non-rigid. */
+std::vector<bool>
+nonRigidFlags (const std::vector<AnnulusRange>& clusters, int annuli)
+{
+  std::vector<bool> flags (static_cast<std::size_t> (annuli), false);
+  for (std::size_t c = 1; c < clusters.size (); ++c)
+    if (clusters[c].first == clusters[c].last)
+      flags[clusters[c].first] = true;
+  return flags;
+}
+
+/** Areas from per-annulus non-rigid flags: runs of non-rigid annuli are non-rigid areas (section
+  * 6.1.2.3: contiguous non-rigid sub-surfaces form one), the runs between them rigid areas.
+  */
+std::vector<ConeArea>
+areasFromFlags (const std::vector<bool>& flags, const Cone& cone, int& next_label)
+{
+  std::vector<ConeArea> areas;
+  for (int k = 0; k < cone.annulusCount (); ++k)
+  {
+    const AreaKind kind = flags[k] ? AreaKind::NonRigid : AreaKind::Rigid;
+    if (!areas.empty () && areas.back ().kind == kind)
+      areas.back ().last_annulus = k;
+    else
+    {
+      ConeArea area;
+      area.kind = kind;
+      area.first_annulus = k;
+      area.last_annulus = k;
+      areas.push_back (area);
+    }
+  }
+  for (ConeArea& area : areas)
+  {
+    area.label = next_label++;
+    for (int k = area.first_annulus; k <= area.last_annulus; ++k)
+      area.vertices.insert (area.vertices.end (), cone.annuli[k].begin (), cone.annuli[k].end ());
+    std::sort (area.vertices.begin (), area.vertices.end ());
+  }
+  return areas;
+}
 
 }  // namespace
 
@@ -271,10 +395,12 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     throw KinematicsException ("kinematic cones: the noise floor must be positive (it guards eq. 11 against 0 / 0)");
   if (frame_step_ < 1)
     throw KinematicsException ("kinematic cones: the frame step must be at least 1");
+  if (!(leaf_match_distance_ > 0.0))
+    throw KinematicsException ("kinematic cones: the leaf match distance must be positive");
   if (!(merge_threshold_ > 0.0))
     throw KinematicsException ("kinematic cones: the merge threshold must be positive");
 
-  // Cones and their rigid motions, per interval (section 6.1.1.1, eqs. 9-10).
+  // Cones per interval and leaf (section 6.1.1.1).
   std::vector<IntervalWork> work (intervals_.size ());
   for (std::size_t i = 0; i < intervals_.size (); ++i)
   {
@@ -282,27 +408,112 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       throw KinematicsException ("kinematic cones: interval " + std::to_string (i) + " is null");
     const AlignedInterval& interval = *intervals_[i];
     validateInterval (interval, static_cast<int> (i));
-    const TriangleMesh& reference = interval.frames[interval.reference_frame - interval.interval.begin];
-    const double floor_per_vertex = noise_floor_ * reference.boundingBoxDiagonal ();
+    const TriangleMesh& reference = referenceOf (interval);
     GeodesicDistance geodesic (reference, geodesic_method_);
     Eigen::VectorXd distances;
     work[i].input = &interval;
-    for (const Leaf& leaf : interval.leaves)
+    for (std::size_t l = 0; l < interval.leaves.size (); ++l)
     {
-      geodesic.compute (leaf.reference_vertex, distances);
+      const int leaf_vertex = interval.leaves[l].reference_vertex;
+      geodesic.compute (leaf_vertex, distances);
       double largest = 0.0;
       for (Eigen::Index v = 0; v < distances.size (); ++v)
         if (std::isfinite (distances[v]))
           largest = std::max (largest, distances[v]);
       // A leaf alone in its component has no extent: one annulus of any width.
       const double width = largest > 0.0 ? width_fraction_ * largest : 1.0;
-      work[i].cones.push_back (partitionCone (reference, distances, leaf.reference_vertex, width, min_piece_vertices_));
+      work[i].cones.push_back (partitionCone (reference, distances, leaf_vertex, width, min_piece_vertices_));
+      work[i].leaf_of.push_back (static_cast<int> (l));
+      work[i].rejected.push_back (false);
+      work[i].track.push_back (-1);
     }
-    for (const Cone& cone : work[i].cones)
-      work[i].motions.push_back (std::make_unique<ConeMotion> (
-          interval.frames, cone, fit_method_, floor_per_vertex, std::min (frame_step_, std::max (1, interval.frames.size () - 1))));
-    reportProgress (progress_, "cones", i + 1, intervals_.size ());
   }
+
+  // Across intervals (sections 6.1.1.2-6.1.1.4): match leaves at the boundary frames, reject
+  // erroneous cones (eq. 7), and carry every cone into the intervals where it is missing (eq. 8).
+  int tracks = 0;
+  for (IntervalWork& w : work)
+    for (int& t : w.track)
+      t = tracks++;
+  if (integrate_ && work.size () > 1)
+  {
+    for (std::size_t i = 0; i + 1 < work.size (); ++i)
+    {
+      const double theta = leaf_match_distance_ * referenceOf (*work[i].input).boundingBoxDiagonal ();
+      const TriangleMesh& end = work[i].input->frames[work[i].input->frames.size () - 1];
+      const TriangleMesh& begin = work[i + 1].input->frames[0];
+      for (const auto& [a, b] : matchLeaves (work[i], work[i + 1]))
+      {
+        // Eq. (7): a matched pair whose leaves are farther apart than theta is not reliable.
+        const double gap = (end.vertex (work[i].cones[a].leaf_vertex) - begin.vertex (work[i + 1].cones[b].leaf_vertex)).norm ();
+        if (gap > theta)
+        {
+          // The erroneous cone has fewer annuli (a bone runs along the long axis, Fig. 9); on a
+          // tie, the one of shorter geodesic extent (standing in for the paper's mu range).
+          const Cone& ca = work[i].cones[a];
+          const Cone& cb = work[i + 1].cones[b];
+          const bool reject_a = ca.annulusCount () != cb.annulusCount ()
+                                    ? ca.annulusCount () < cb.annulusCount ()
+                                    : ca.width * ca.annulusCount () < cb.width * cb.annulusCount ();
+          if (reject_a)
+            work[i].rejected[a] = true;
+          else
+            work[i + 1].rejected[b] = true;
+          continue;
+        }
+        // Matched: the later cone joins the earlier one's track.
+        const int from = work[i + 1].track[b], to = work[i].track[a];
+        for (IntervalWork& w : work)
+          for (int& t : w.track)
+            if (t == from)
+              t = to;
+      }
+    }
+    // Section 6.1.1.4: a track missing from an interval is mapped there from its neighbour,
+    // forwards then backwards, so that a cone seen in any interval reaches all of them.
+    auto present = [] (const IntervalWork& w, int track) {
+      for (std::size_t c = 0; c < w.cones.size (); ++c)
+        if (w.track[c] == track && !w.rejected[c])
+          return static_cast<int> (c);
+      return -1;
+    };
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      const bool forward = pass == 0;
+      for (std::size_t step = 1; step < work.size (); ++step)
+      {
+        const std::size_t to = forward ? step : work.size () - 1 - step;
+        const std::size_t from = forward ? to - 1 : to + 1;
+        std::vector<int> live;
+        for (std::size_t c = 0; c < work[from].cones.size (); ++c)
+          if (!work[from].rejected[c])
+            live.push_back (work[from].track[c]);
+        for (int track : live)
+        {
+          if (present (work[to], track) >= 0)
+            continue;
+          Cone mapped = mapCone (work[from].cones[present (work[from], track)], *work[from].input, *work[to].input, forward);
+          if (mapped.annuli.empty () || mapped.leaf_vertex < 0)
+            continue;
+          work[to].cones.push_back (std::move (mapped));
+          work[to].leaf_of.push_back (-1);
+          work[to].rejected.push_back (false);
+          work[to].track.push_back (track);
+        }
+      }
+    }
+  }
+
+  // Rigid motions of the annuli (eqs. 9-10).
+  for (IntervalWork& w : work)
+  {
+    const AlignedInterval& interval = *w.input;
+    const double floor_per_vertex = noise_floor_ * referenceOf (interval).boundingBoxDiagonal ();
+    const int step = std::min (frame_step_, std::max (1, interval.frames.size () - 1));
+    for (const Cone& cone : w.cones)
+      w.motions.push_back (std::make_unique<ConeMotion> (interval.frames, cone, fit_method_, floor_per_vertex, step));
+  }
+  reportProgress (progress_, "cones", 1, 2);
 
   // theta_r: fixed, or the sweep's value with the most clustered sub-surfaces (Fig. 11).
   result = KinematicConeResult ();
@@ -317,8 +528,9 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       const double theta = sweep_lowest_ + s * sweep_step_;
       ThresholdScore score{theta, 0};
       for (IntervalWork& w : work)
-        for (auto& motion : w.motions)
-          score.clustered_sub_surfaces += countClustered (clusterAnnuli (*motion, theta, symmetric_seed_, nullptr));
+        for (std::size_t c = 0; c < w.motions.size (); ++c)
+          if (!w.rejected[c])
+            score.clustered_sub_surfaces += countClustered (clusterAnnuli (*w.motions[c], theta, symmetric_seed_, nullptr));
       result.sweep.push_back (score);
       const bool better = score.clustered_sub_surfaces > best ||
                           (score.clustered_sub_surfaces == best &&
@@ -331,30 +543,57 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     }
   }
 
-  // Kinematic cones and per-vertex labels (section 6.1.2.3).
-  for (IntervalWork& w : work)
+  // Clustering (section 6.1.2.3), then the non-rigid labels of annulus k shared by all the
+  // matched cones of a track (section 6.1.3, Fig. 12).
+  std::vector<std::vector<KinematicCone>> cones (work.size ());
+  std::map<int, std::vector<bool>> track_flags;
+  for (std::size_t i = 0; i < work.size (); ++i)
   {
-    const AlignedInterval& interval = *w.input;
-    const TriangleMesh& reference = interval.frames[interval.reference_frame - interval.interval.begin];
-    IntervalCones out;
-    out.interval = interval.interval;
-    out.reference_frame = interval.reference_frame;
-    out.labels.assign (static_cast<std::size_t> (reference.vertexCount ()), -1);
-    std::vector<bool> label_is_non_rigid (static_cast<std::size_t> (reference.vertexCount ()), false);
-    int next_label = 0;
-    for (std::size_t c = 0; c < w.cones.size (); ++c)
+    const TriangleMesh& reference = referenceOf (*work[i].input);
+    for (std::size_t c = 0; c < work[i].cones.size (); ++c)
     {
+      if (work[i].rejected[c])
+        continue;
       KinematicCone cone;
-      cone.leaf = static_cast<int> (c);
-      cone.leaf_vertex = w.cones[c].leaf_vertex;
+      cone.leaf = work[i].leaf_of[c];
+      cone.mapped = cone.leaf < 0;
+      cone.track = work[i].track[c];
+      cone.leaf_vertex = work[i].cones[c].leaf_vertex;
       cone.leaf_position = reference.vertex (cone.leaf_vertex);
-      cone.cone = w.cones[c];
-      const std::vector<AnnulusRange> clusters = clusterAnnuli (*w.motions[c], result.theta_r, symmetric_seed_, &cone.merge_errors);
+      cone.cone = work[i].cones[c];
+      const std::vector<AnnulusRange> clusters =
+          clusterAnnuli (*work[i].motions[c], result.theta_r, symmetric_seed_, &cone.merge_errors);
       cone.cluster_of_annulus.assign (static_cast<std::size_t> (cone.cone.annulusCount ()), 0);
       for (std::size_t k = 0; k < clusters.size (); ++k)
         for (int a = clusters[k].first; a <= clusters[k].last; ++a)
           cone.cluster_of_annulus[a] = static_cast<int> (k);
-      cone.areas = areasOf (clusters, cone.cone, next_label);
+      const std::vector<bool> flags = nonRigidFlags (clusters, cone.cone.annulusCount ());
+      std::vector<bool>& shared = track_flags[cone.track];
+      if (shared.size () < flags.size ())
+        shared.resize (flags.size (), false);
+      for (std::size_t k = 0; k < flags.size (); ++k)
+        shared[k] = shared[k] || flags[k];
+      cones[i].push_back (std::move (cone));
+    }
+  }
+  for (std::size_t i = 0; i < work.size (); ++i)
+  {
+    const AlignedInterval& interval = *work[i].input;
+    const TriangleMesh& reference = referenceOf (interval);
+    IntervalCones out;
+    out.interval = interval.interval;
+    out.reference_frame = interval.reference_frame;
+    for (std::size_t c = 0; c < work[i].cones.size (); ++c)
+      if (work[i].rejected[c])
+        out.rejected_leaves.push_back (work[i].leaf_of[c]);
+    out.labels.assign (static_cast<std::size_t> (reference.vertexCount ()), -1);
+    std::vector<bool> label_is_non_rigid (static_cast<std::size_t> (reference.vertexCount ()), false);
+    int next_label = 0;
+    for (KinematicCone& cone : cones[i])
+    {
+      std::vector<bool> flags = track_flags[cone.track];
+      flags.resize (static_cast<std::size_t> (cone.cone.annulusCount ()), false);
+      cone.areas = areasFromFlags (flags, cone.cone, next_label);
       for (const ConeArea& area : cone.areas)
       {
         const bool non_rigid = area.kind == AreaKind::NonRigid;
@@ -369,6 +608,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     }
     result.intervals.push_back (std::move (out));
   }
+  reportProgress (progress_, "cones", 2, 2);
 }
 
 }  // namespace kinematics

@@ -49,9 +49,16 @@ struct ConeArea
   */
 struct KinematicCone
 {
-  /** \brief Index of the leaf in AlignedInterval::leaves. */
+  /** \brief Index of the leaf in AlignedInterval::leaves; -1 for a mapped cone. */
   int leaf = -1;
-  /** \brief The leaf vertex in the reference mesh. */
+  /** \brief True when the interval has no leaf for this cone and it was mapped from a
+    * contiguous interval (eq. 8, section 6.1.1.4), e.g. a hand hidden by contact.
+    */
+  bool mapped = false;
+  /** \brief Id shared by the matched cones of one extremity across intervals. */
+  int track = -1;
+  /** \brief The leaf vertex in the reference mesh (for a mapped cone, the vertex nearest the
+    * mapped leaf). */
   int leaf_vertex = -1;
   /** \brief The leaf's position in the reference mesh. */
   Eigen::Vector3d leaf_position = Eigen::Vector3d::Zero ();
@@ -63,7 +70,9 @@ struct KinematicCone
   std::vector<double> merge_errors;
   /** \brief cluster_of_annulus[k]: the cluster A^k ended up in (0, 1, ... from the leaf). */
   std::vector<int> cluster_of_annulus;
-  /** \brief The areas, in order from the leaf. */
+  /** \brief The areas, in order from the leaf, after the label transfer across intervals
+    * (section 6.1.3): an annulus is non-rigid when it is in any matched cone.
+    */
   std::vector<ConeArea> areas;
 
   /** \brief Number of clusters of two or more annuli (the "clustered sub-surfaces" that the
@@ -80,8 +89,12 @@ struct IntervalCones
   Interval interval;
   /** \brief The input frame whose mesh the vertex indices refer to. */
   int reference_frame = 0;
-  /** \brief One kinematic cone per leaf, in leaf order. Cones overlap where limbs meet. */
+  /** \brief One kinematic cone per leaf not rejected, in leaf order, then the cones mapped from
+    * contiguous intervals. Cones overlap where limbs meet.
+    */
   std::vector<KinematicCone> cones;
+  /** \brief Leaves whose cone was rejected as erroneous (eq. 7, section 6.1.1.3). */
+  std::vector<int> rejected_leaves;
   /** \brief labels[v]: the area id (ConeArea::label) of reference vertex v, -1 for undefined
     * (in no cone). A vertex in several cones (an overlap) takes a non-rigid area before a rigid
     * one, and otherwise the area of the first cone in leaf order.

@@ -24,8 +24,10 @@ namespace kinematics {
   * estimator.estimate (cones);
   * \endcode
   *
-  * Each interval is processed on its own (cone matching across intervals, section 6.1.1.2-
-  * 6.1.3, is not done here).
+  * With several intervals (setIntegrateIntervals, default on), cones are matched between
+  * contiguous intervals by their leaves at the boundary frames (6.1.1.2), erroneous cones are
+  * rejected (eq. 7, 6.1.1.3), cones missing from an interval are mapped into it (eq. 8,
+  * 6.1.1.4) and the non-rigid annulus labels are shared by all matched cones (6.1.3).
   */
 class KinematicConeEstimator
 {
@@ -131,7 +133,11 @@ public:
 
   /** \brief Whether a cluster restarted after a non-rigid annulus (a lone seed) also merges
     * its next annulus when the test passes read backwards, the seed cast by the next annulus'
-    * motion (default false: the paper's one-way test). See doc in the .cpp.
+    * motion (default false: the paper's one-way test). The merge-error divides by the tested
+    * annulus' self-error, so the one-way test of a rigid annulus against a lone seed that
+    * still lies in a joint's blend zone fails although the two move alike; the backward test
+    * divides by the seed's own, larger self-error. Without it, a joint's neighbour annulus
+    * starts a chain of one-annulus clusters that fuses two joints into one non-rigid area.
     */
   void
   setSymmetricSeedTest (bool symmetric) { symmetric_seed_ = symmetric; }
@@ -155,6 +161,28 @@ public:
   /** \brief Smallest piece of a ring that counts as a limb. */
   int
   getMinPieceVertices () const { return min_piece_vertices_; }
+
+  /** \brief Whether cones are matched, rejected, mapped and share labels across contiguous
+    * intervals (default true; no effect with one interval).
+    */
+  void
+  setIntegrateIntervals (bool integrate) { integrate_ = integrate; }
+
+  /** \brief Whether cones are integrated across intervals. */
+  bool
+  getIntegrateIntervals () const { return integrate_; }
+
+  /** \brief The threshold theta of eq. (7), how far a leaf may move between the boundary frames
+    * of two intervals, as a fraction of the reference mesh's bounding-box diagonal (default
+    * 0.1: the generated 24-frame test motions move a tip by up to 5% of the diagonal per
+    * frame); matched leaves farther apart mark one of the two cones as erroneous.
+    */
+  void
+  setLeafMatchDistance (double fraction) { leaf_match_distance_ = fraction; }
+
+  /** \brief The threshold theta of eq. (7) (fraction of the diagonal). */
+  double
+  getLeafMatchDistance () const { return leaf_match_distance_; }
 
   /** \brief Receives progress reports (stage "cones", intervals done). */
   void
@@ -182,6 +210,8 @@ private:
   int min_piece_vertices_ = 3;
   int frame_step_ = 1;
   bool symmetric_seed_ = false;
+  bool integrate_ = true;
+  double leaf_match_distance_ = 0.1;
   ProgressCallback progress_;
 };
 
