@@ -178,6 +178,7 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   aligner.setArapIterations (options.arap_iterations);
   aligner.setConstraintWeight (options.constraint_weight);
   aligner.setRefinementRounds (options.refinement_rounds);
+  aligner.setThreads (options.threads);
   aligner.setProgressCallback (bar.callback ());
   std::vector<AlignedInterval> aligned;
   aligner.align (aligned);

@@ -1,12 +1,16 @@
 // Step II building blocks at the paper's scale (about 10,000 vertices per frame):
 // ARAP factorisation, ARAP deformation with 10 iterations, and correspondence search by
-// nearest geodesic coordinates (10,000 x 10,000, L = 5..8).
+// nearest geodesic coordinates (10,000 x 10,000, L = 5..8), and the whole of Step II
+// (GeodesicAligner: leaves, tracking, geodesic coordinates, matching, ARAP with 10 iterations
+// and the closest-point rounds) per frame of a generated human at about 10,000 vertices.
 //
 //   build/benchmarks/bench_alignment [--benchmark_filter=...]
 //
 // The crane cases run when ../shared/data/crane is present (PCL_KINEMATICS_DATA_DIR).
 
 #include <pcl/kinematics/alignment/arap_deformation.h>
+#include <pcl/kinematics/alignment/geodesic_aligner.h>
+#include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/alignment/geodesic_correspondence.h>
 #include <pcl/kinematics/alignment/rotation_fit.h>
 #include <pcl/kinematics/synthetic/primitives.h>
@@ -558,6 +562,87 @@ BM_CorrespondenceReciprocal (benchmark::State& state)
   state.counters["mutual_%"] = 100.0 * (indices.array () >= 0).cast<double> ().mean ();
 }
 BENCHMARK (BM_CorrespondenceReciprocal)->Arg (5)->Arg (8)->Unit (benchmark::kMillisecond);
+
+// --- the whole stage ------------------------------------------------------------------------
+
+/** A generated human of about 10,000 vertices per frame, varying connectivity, the first
+  * frames of a 60-frame motion, with Step I's sampled mu (64 bases), made once. */
+struct StageCase
+{
+  MeshSequence::Ptr frames;
+  std::vector<Eigen::VectorXd> mu;
+};
+
+const StageCase&
+stageCase ()
+{
+  static const StageCase made = [] {
+    synthetic::ArticulatedBodyGenerator generator;
+    generator.setPreset ("human");
+    generator.setFrameCount (60);
+    generator.setSeed (7);
+    generator.setResolution (112);
+    synthetic::SyntheticSequence sequence;
+    generator.generate (sequence);
+    StageCase c;
+    c.frames = std::make_shared<MeshSequence> ();
+    for (int f = 0; f < 9; ++f)
+    {
+      c.frames->addFrame (sequence.frames[f]);
+      MuFunction mu_function;
+      mu_function.setInputMesh (sequence.frames[f]);
+      c.mu.emplace_back ();
+      mu_function.compute (c.mu.back ());
+    }
+    return c;
+  }();
+  return made;
+}
+
+/** Step II per frame, wall time: GeodesicAligner::align over one 9-frame interval, divided by 9.
+  * First argument 0: Step I's mu reused (as the paper and kinematic_estimate do), 1: mu
+  * computed here too; second: the closest-point rounds (default 4); third: threads (the two
+  * chains either side of the reference run in parallel with 2). */
+void
+BM_GeodesicAlignerPerFrame (benchmark::State& state)
+{
+  const StageCase& c = stageCase ();
+  GeodesicAligner aligner;
+  aligner.setInputSequence (c.frames);
+  aligner.setArapIterations (10);
+  aligner.setRefinementRounds (static_cast<int> (state.range (1)));
+  aligner.setThreads (static_cast<int> (state.range (2)));
+  if (state.range (0) == 0)
+    aligner.setMu (c.mu);
+  std::vector<AlignedInterval> aligned;
+  for (auto _ : state)
+  {
+    aligner.align (aligned);
+    benchmark::DoNotOptimize (aligned.data ());
+  }
+  const int frames = c.frames->size ();
+  double residual = 0.0;
+  for (const double r : aligned[0].residuals)
+    residual += r / frames;
+  state.counters["s_per_frame"] =
+      benchmark::Counter (static_cast<double> (frames), benchmark::Counter::kIsIterationInvariantRate |
+                                                            benchmark::Counter::kInvert);
+  state.counters["vertices"] = (*c.frames)[0].vertexCount ();
+  state.counters["leaves"] = static_cast<double> (aligned[0].leaves.size ());
+  state.counters["residual_%diag"] = 100.0 * residual / (*c.frames)[0].boundingBoxDiagonal ();
+  state.SetLabel (std::string (state.range (0) == 0 ? "mu from Step I" : "mu computed") + ", " +
+                  std::to_string (state.range (1)) + " closest-point rounds, " + std::to_string (state.range (2)) +
+                  " threads");
+}
+BENCHMARK (BM_GeodesicAlignerPerFrame)
+    ->Args ({0, 4, 1})
+    ->Args ({0, 4, 2})
+    ->Args ({0, 0, 1})
+    ->Args ({0, 2, 2})
+    ->Args ({1, 4, 2})
+    ->Unit (benchmark::kMillisecond)
+    ->UseRealTime ()
+    ->Iterations (2);
 
 }  // namespace
 

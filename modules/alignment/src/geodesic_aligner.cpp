@@ -5,6 +5,10 @@
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -52,6 +56,14 @@ GeodesicAligner::setRefinementIterations (int iterations)
   if (iterations < 1)
     throw KinematicsException ("GeodesicAligner: a refinement round needs at least one iteration");
   refinement_iterations_ = iterations;
+}
+
+void
+GeodesicAligner::setThreads (int threads)
+{
+  if (threads < 0)
+    throw KinematicsException ("GeodesicAligner: the number of threads cannot be negative");
+  threads_ = threads;
 }
 
 void
@@ -104,6 +116,44 @@ surfacePieces (const TriangleMesh& mesh)
 {
   const std::vector<int>& sizes = mesh.topology ().componentSizes ();
   return static_cast<int> (std::count_if (sizes.begin (), sizes.end (), [] (int s) { return s > 1; }));
+}
+
+/** Runs work (i) for i in [0, count) on up to \a threads threads (0: all hardware threads),
+  * rethrowing the first exception. */
+template <typename Work>
+void
+parallelFor (int count, int threads, const Work& work)
+{
+  if (threads == 0)
+    threads = static_cast<int> (std::max (1u, std::thread::hardware_concurrency ()));
+  threads = std::max (1, std::min (threads, count));
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto worker = [&] {
+    for (int i = next++; i < count; i = next++)
+    {
+      try
+      {
+        work (i);
+      }
+      catch (...)
+      {
+        const std::lock_guard<std::mutex> lock (failure_mutex);
+        if (!failure)
+          failure = std::current_exception ();
+        next = count;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k)
+    pool.emplace_back (worker);
+  worker ();
+  for (std::thread& thread : pool)
+    thread.join ();
+  if (failure)
+    std::rethrow_exception (failure);
 }
 
 std::string
@@ -159,34 +209,39 @@ GeodesicAligner::align (std::vector<AlignedInterval>& output)
   for (const Interval& interval : intervals)
     for (int f = interval.begin; f <= interval.end; ++f)
       needed[f] = true;
+  std::vector<int> frames_needed;
   for (int f = 0; f < frame_count; ++f)
-  {
-    if (!needed[f])
-      continue;
+    if (needed[f])
+      frames_needed.push_back (f);
+  std::mutex progress_mutex;
+  parallelFor (static_cast<int> (frames_needed.size ()), threads_, [&] (int i) {
+    const int f = frames_needed[i];
     try
     {
       Eigen::VectorXd mu;
       if (mu_.empty ())
       {
         MuFunction mu_function = mu_function_;
+        mu_function.setThreads (1);
         mu_function.setInputMesh (sequence[f]);
         mu_function.compute (mu);
       }
       const Eigen::VectorXd& frame_mu = mu_.empty () ? mu : mu_[f];
       relaxed_detector.detect (sequence[f], frame_mu, relaxed_[f]);
+      // The strict leaves are the relaxed ones that pass the full prominence: the radius test
+      // is the same for both.
       for (const LeafCandidate& candidate : relaxed_[f])
         if (candidate.prominence >= detector_.getMinimumProminence ())
           detected_[f].push_back (candidate);
-      // The strict leaves are the relaxed ones that pass the full prominence: the radius test
-      // is the same for both.
       leaf_counts_[f] = static_cast<int> (detected_[f].size ());
     }
     catch (const KinematicsException& e)
     {
       throw e.withContext (sequence.source (f), f);
     }
+    const std::lock_guard<std::mutex> lock (progress_mutex);
     reportProgress (progress_, "alignment", ++done, progress_total_);
-  }
+  });
 
   output.resize (intervals.size ());
   for (std::size_t i = 0; i < intervals.size (); ++i)
@@ -297,10 +352,7 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   const double unreachable = 10.0 * std::sqrt (reference.area ());
 
   // Eq. (4) for one frame, scaled so that its leaf-to-leaf distances sum to the reference's.
-  GeodesicDistance geodesic;
-  geodesic.setMethod (GeodesicMethod::FastMarching);
-  double reference_leaf_sum = 0.0;
-  const auto coordinatesOf = [&] (int t, double& leaf_sum) {
+  const auto coordinatesOf = [&] (GeodesicDistance& geodesic, int t, double& leaf_sum) {
     std::vector<int> leaves;
     for (const Leaf& leaf : result.leaves)
       leaves.push_back (leaf.track[t]);
@@ -314,9 +366,14 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
     return x;
   };
 
-  GeodesicCorrespondence correspondence;
+  double reference_leaf_sum = 0.0;
+  GeodesicCoordinates reference_coordinates;
   if (geodesic_matching)
-    correspondence.setInputSource (coordinatesOf (r, reference_leaf_sum));
+  {
+    GeodesicDistance geodesic;
+    geodesic.setMethod (GeodesicMethod::FastMarching);
+    reference_coordinates = coordinatesOf (geodesic, r, reference_leaf_sum);
+  }
   // Geodesic coordinates locate a vertex only in a piece with two leaves or more; the others
   // follow closest points alone.
   const std::vector<int>& component_of = reference.topology ().componentOf ();
@@ -342,8 +399,6 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   arap.setConstraintWeight (constraint_weight_);
   arap.setIterations (arap_iterations_);
   arap.factorize ();
-  ArapDeformation refine = arap;  // shares the factorisation
-  refine.setIterations (refinement_iterations_);
 
   double edge_sum = 0.0;
   for (Eigen::Index e = 0; e < reference.edgeLengths ().size (); ++e)
@@ -353,66 +408,113 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   std::vector<Vertices> positions (static_cast<std::size_t> (size));
   result.residuals.assign (static_cast<std::size_t> (size), 0.0);
   positions[r] = reference.vertices ();
-  reportProgress (progress_, "alignment", ++done, progress_total_);
-
-  SurfaceProjection projection;
-  int heavy_rejection_frames = 0;
-  const auto deformFrame = [&] (int t, const Vertices& guess) {
-    const TriangleMesh& target = sequence[interval.begin + t];
-    projection.setInputMesh (target);
-    Vertices closest;
-    projection.project (guess, closest);
-    Vertices targets = closest;
-    if (geodesic_matching)
-    {
-      double leaf_sum = 0.0;
-      GeodesicCoordinates x = coordinatesOf (t, leaf_sum);
-      if (leaf_sum > 0.0 && reference_leaf_sum > 0.0)
-        x *= reference_leaf_sum / leaf_sum;
-      correspondence.setInputTarget (std::move (x));
-      Eigen::VectorXi match;
-      Eigen::VectorXd distance;
-      // Eqs. (5)-(6), through GeodesicCorrespondence.
-      correspondence.determineCorrespondences (match, distance);
-      std::vector<double> displacement (static_cast<std::size_t> (n));
-      for (int v = 0; v < n; ++v)
-        displacement[v] = (target.vertices ().row (match[v]) - guess.row (v)).norm ();
-      const double distance_limit =
-          rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);
-      const double displacement_limit = rejection_factor_ * std::max (median (displacement), mean_edge);
-      int rejected = 0;
-      for (int v = 0; v < n; ++v)
-      {
-        if (matchable[v] && distance[v] <= distance_limit && displacement[v] <= displacement_limit)
-          targets.row (v) = target.vertices ().row (match[v]);
-        else
-          ++rejected;
-      }
-      if (rejected > n / 2)
-        ++heavy_rejection_frames;
-    }
-    Vertices deformed;
-    arap.deform (targets, deformed, guess);
-    for (int round = 0; round < refinement_rounds_; ++round)
-    {
-      projection.project (deformed, closest);
-      Vertices refined;
-      refine.deform (closest, refined, deformed);
-      deformed = std::move (refined);
-    }
-    result.residuals[t] = projection.meanDistance (deformed);
-    positions[t] = std::move (deformed);
+  std::mutex progress_mutex;
+  const auto frameDone = [&] {
+    const std::lock_guard<std::mutex> lock (progress_mutex);
     reportProgress (progress_, "alignment", ++done, progress_total_);
   };
+  frameDone ();
 
-  // Outward from the reference, each frame starting from its neighbour's result.
-  for (int t = r + 1; t < size; ++t)
-    deformFrame (t, positions[t - 1]);
-  for (int t = r - 1; t >= 0; --t)
-    deformFrame (t, positions[t + 1]);
+  // One chain of frames outward from the reference (step +1 or -1), each frame starting from
+  // its neighbour's result. The two chains share only the factorisation (ArapDeformation
+  // copies) and read-only inputs, so they run on two threads.
+  std::atomic<int> heavy_rejection_frames{0};
+  const auto runChain = [&] (int step) {
+    GeodesicDistance geodesic;
+    geodesic.setMethod (GeodesicMethod::FastMarching);
+    GeodesicCorrespondence correspondence;
+    if (geodesic_matching)
+      correspondence.setInputSource (reference_coordinates);
+    ArapDeformation match_arap = arap;  // shares the factorisation
+    ArapDeformation refine = arap;
+    refine.setIterations (refinement_iterations_);
+    SurfaceProjection projection;
+    for (int t = r + step; t >= 0 && t < size; t += step)
+    {
+      const Vertices& guess = positions[t - step];
+      const TriangleMesh& target = sequence[interval.begin + t];
+      projection.setInputMesh (target);
+      Vertices closest;
+      projection.project (guess, closest);
+      Vertices targets = closest;
+      if (geodesic_matching)
+      {
+        double leaf_sum = 0.0;
+        GeodesicCoordinates x = coordinatesOf (geodesic, t, leaf_sum);
+        if (leaf_sum > 0.0 && reference_leaf_sum > 0.0)
+          x *= reference_leaf_sum / leaf_sum;
+        correspondence.setInputTarget (std::move (x));
+        Eigen::VectorXi match;
+        Eigen::VectorXd distance;
+        // Eqs. (5)-(6), through GeodesicCorrespondence.
+        correspondence.determineCorrespondences (match, distance);
+        std::vector<double> displacement (static_cast<std::size_t> (n));
+        for (int v = 0; v < n; ++v)
+          displacement[v] = (target.vertices ().row (match[v]) - guess.row (v)).norm ();
+        const double distance_limit =
+            rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);
+        const double displacement_limit = rejection_factor_ * std::max (median (displacement), mean_edge);
+        int rejected = 0;
+        for (int v = 0; v < n; ++v)
+        {
+          if (matchable[v] && distance[v] <= distance_limit && displacement[v] <= displacement_limit)
+            targets.row (v) = target.vertices ().row (match[v]);
+          else
+            ++rejected;
+        }
+        if (rejected > n / 2)
+          ++heavy_rejection_frames;
+      }
+      Vertices deformed;
+      match_arap.deform (targets, deformed, guess);
+      for (int round = 0; round < refinement_rounds_; ++round)
+      {
+        projection.project (deformed, closest);
+        Vertices refined;
+        refine.deform (closest, refined, deformed);
+        deformed = std::move (refined);
+      }
+      result.residuals[t] = projection.meanDistance (deformed);
+      positions[t] = std::move (deformed);
+      frameDone ();
+    }
+  };
 
-  if (heavy_rejection_frames > 0)
-    result.warnings.push_back (std::to_string (heavy_rejection_frames) +
+  const bool parallel = threads_ != 1 && r > 0 && r + 1 < size;
+  if (parallel)
+  {
+    std::exception_ptr failure;
+    std::thread backward ([&] {
+      try
+      {
+        runChain (-1);
+      }
+      catch (...)
+      {
+        failure = std::current_exception ();
+      }
+    });
+    try
+    {
+      runChain (+1);
+    }
+    catch (...)
+    {
+      backward.join ();
+      throw;
+    }
+    backward.join ();
+    if (failure)
+      std::rethrow_exception (failure);
+  }
+  else
+  {
+    runChain (+1);
+    runChain (-1);
+  }
+
+  if (heavy_rejection_frames.load () > 0)
+    result.warnings.push_back (std::to_string (heavy_rejection_frames.load ()) +
                                " frames had more than half of their geodesic matches rejected");
   std::vector<TriangleMesh> meshes;
   meshes.reserve (static_cast<std::size_t> (size));

@@ -176,6 +176,18 @@ public:
   double
   getRejectionFactor () const { return rejection_factor_; }
 
+  /** \brief Threads (default 0: all hardware threads; 1: none besides the caller). The two
+    * chains of frames on either side of the reference run in parallel, and so do the frames'
+    * leaf detection (and mu, when it is computed here); results do not depend on it.
+    * \throws KinematicsException when negative.
+    */
+  void
+  setThreads (int threads);
+
+  /** \brief Threads (default 0: all hardware threads). */
+  int
+  getThreads () const { return threads_; }
+
   /** \brief Receives progress reports (stage "alignment", frames done). */
   void
   setProgressCallback (ProgressCallback callback) { progress_ = std::move (callback); }
@@ -212,6 +224,7 @@ private:
   int refinement_rounds_ = 4;
   int refinement_iterations_ = 3;
   double rejection_factor_ = 3.0;
+  int threads_ = 0;
   ProgressCallback progress_;
   std::vector<int> leaf_counts_;
   std::vector<std::vector<LeafCandidate>> detected_;
