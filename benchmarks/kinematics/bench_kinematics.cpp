@@ -83,9 +83,9 @@ BM_KinematicCones (benchmark::State& state)
   }
   state.counters["vertices"] = interval10k ()->frames[0].vertexCount ();
   state.counters["leaves"] = static_cast<double> (interval10k ()->leaves.size ());
-  state.counters["s_per_frame"] =
-      benchmark::Counter (static_cast<double> (state.iterations ()) * kFrames, benchmark::Counter::kIsRate |
-                                                                                benchmark::Counter::kInvert);
+  state.counters["s_per_frame"]
+      = benchmark::Counter (static_cast<double> (state.iterations ()) * kFrames,
+                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK (BM_KinematicCones)->Arg (0)->Arg (1)->Arg (2)->Unit (benchmark::kMillisecond);
 BENCHMARK (BM_KinematicCones)->Arg (3)->Iterations (1)->Unit (benchmark::kSecond);
@@ -117,7 +117,8 @@ BM_RigidFit (benchmark::State& state)
   const Vertices& to = interval.frames[1].vertices ();
   std::vector<int> indices (static_cast<std::size_t> (state.range (0)));
   std::iota (indices.begin (), indices.end (), 0);
-  const RigidFitMethod method = state.range (1) ? RigidFitMethod::SumOfNorms : RigidFitMethod::LeastSquares;
+  const RigidFitMethod method
+      = state.range (1) ? RigidFitMethod::SumOfNorms : RigidFitMethod::LeastSquares;
   for (auto _ : state)
   {
     const RigidMotion motion = fitRigidMotion (from, to, indices, method);

@@ -90,10 +90,13 @@ TEST (AnnulusPartition, AnnuliOfACylinderAreRings)
     for (int v : annulus)
     {
       const Eigen::Vector3d p = tube.vertex (v);
-      on_side = on_side && v != 0 && v != tube.vertexCount () - 1 && p.z () > 0.0 && p.z () < kLength;
+      on_side
+          = on_side && v != 0 && v != tube.vertexCount () - 1 && p.z () > 0.0 && p.z () < kLength;
       lowest = std::min (lowest, p.z ());
       highest = std::max (highest, p.z ());
-      sectors.insert (static_cast<int> (std::floor ((std::atan2 (p.y (), p.x ()) + M_PI) / (2.0 * M_PI) * 12.0)) % 12);
+      sectors.insert (
+          static_cast<int> (std::floor ((std::atan2 (p.y (), p.x ()) + M_PI) / (2.0 * M_PI) * 12.0))
+          % 12);
     }
     if (!on_side)
       continue;
@@ -114,7 +117,8 @@ TEST (AnnulusPartition, GrowthStopsAtTheFirstDisjointRing)
   Vertices vertices (2 * n - 1, 3);
   vertices.topRows (n) = tube.vertices ();
   for (int v = 1; v < n; ++v)
-    vertices.row (n - 1 + v) = Eigen::RowVector3d (tube.vertices () (v, 0), tube.vertices () (v, 1), -tube.vertices () (v, 2));
+    vertices.row (n - 1 + v) = Eigen::RowVector3d (tube.vertices () (v, 0), tube.vertices () (v, 1),
+                                                   -tube.vertices () (v, 2));
   Faces faces (2 * tube.faceCount (), 3);
   faces.topRows (tube.faceCount ()) = tube.faces ();
   for (int f = 0; f < tube.faceCount (); ++f)

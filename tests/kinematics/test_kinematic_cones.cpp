@@ -128,7 +128,8 @@ score (const Scenario& s, const KinematicConeResult& result)
       in_cone.insert (annulus.begin (), annulus.end ());
     // Joints of this limb: the tip's ancestors up to the branching joint it hangs from (that
     // one belongs to the trunk), those that bend, where the cone reaches them.
-    for (int j = gt.joints[s.tip_joints[c]].parent; j >= 0 && gt.children (j).size () == 1 && gt.joints[j].parent >= 0;
+    for (int j = gt.joints[s.tip_joints[c]].parent;
+         j >= 0 && gt.children (j).size () == 1 && gt.joints[j].parent >= 0;
          j = gt.joints[j].parent)
     {
       const Eigen::Vector3d joint = *gt.positions[ref][j];
@@ -148,8 +149,10 @@ score (const Scenario& s, const KinematicConeResult& result)
           continue;
         const double d = (centroid (mesh, area.vertices) - joint).norm () / diagonal;
         nearest = std::min (nearest, d);
-        found = found || std::binary_search (area.vertices.begin (), area.vertices.end (), nearestVertex (mesh, joint)) ||
-                d <= 0.02;
+        found = found
+                || std::binary_search (area.vertices.begin (), area.vertices.end (),
+                                       nearestVertex (mesh, joint))
+                || d <= 0.02;
       }
       out.joints_found += found;
       out.worst_joint = std::max (out.worst_joint, nearest);
@@ -169,8 +172,8 @@ score (const Scenario& s, const KinematicConeResult& result)
       out.non_rigid_near += nearest <= 0.03;
       out.worst_non_rigid = std::max (out.worst_non_rigid, nearest);
       if (nearest > 0.03)
-        misses << " non-rigid area of cone " << c << " annuli " << area.first_annulus << "-" << area.last_annulus
-               << " at " << nearest * 100 << "% from a joint";
+        misses << " non-rigid area of cone " << c << " annuli " << area.first_annulus << "-"
+               << area.last_annulus << " at " << nearest * 100 << "% from a joint";
     }
   }
   out.misses = misses.str ();
@@ -185,7 +188,8 @@ describe (const KinematicConeResult& result)
   {
     text << "  cone " << cone.leaf << " (" << cone.cone.annulusCount () << " annuli):";
     for (const ConeArea& area : cone.areas)
-      text << " " << (area.kind == AreaKind::Rigid ? "R" : "N") << area.first_annulus << "-" << area.last_annulus;
+      text << " " << (area.kind == AreaKind::Rigid ? "R" : "N") << area.first_annulus << "-"
+           << area.last_annulus;
     text << "\n    merge:";
     for (double m : cone.merge_errors)
       text << " " << (std::isnan (m) ? std::string ("-") : std::to_string (m).substr (0, 4));
@@ -231,13 +235,16 @@ measure (const Scenario& s, const char* name)
   KinematicConeResult automatic;
   estimator.estimate (automatic);
   Measured m{score (s, fixed), score (s, automatic), automatic.theta_r};
-  std::cout << name << ": " << s.interval->frames[0].vertexCount () << " vertices, theta_r auto = " << m.auto_theta_r
-            << "\n  theta_r 1.2: joints " << m.at_default.joints_found << "/" << m.at_default.joints
-            << " (worst " << 100.0 * m.at_default.worst_joint << "%), non-rigid near " << m.at_default.non_rigid_near
-            << "/" << m.at_default.non_rigid << " (worst " << 100.0 * m.at_default.worst_non_rigid << "%)"
-            << "\n  theta_r auto: joints " << m.at_auto.joints_found << "/" << m.at_auto.joints << ", non-rigid near "
-            << m.at_auto.non_rigid_near << "/" << m.at_auto.non_rigid << "\n  misses at 1.2:" << m.at_default.misses
-            << "\n" << describe (fixed);
+  std::cout << name << ": " << s.interval->frames[0].vertexCount ()
+            << " vertices, theta_r auto = " << m.auto_theta_r << "\n  theta_r 1.2: joints "
+            << m.at_default.joints_found << "/" << m.at_default.joints << " (worst "
+            << 100.0 * m.at_default.worst_joint << "%), non-rigid near "
+            << m.at_default.non_rigid_near << "/" << m.at_default.non_rigid << " (worst "
+            << 100.0 * m.at_default.worst_non_rigid << "%)"
+            << "\n  theta_r auto: joints " << m.at_auto.joints_found << "/" << m.at_auto.joints
+            << ", non-rigid near " << m.at_auto.non_rigid_near << "/" << m.at_auto.non_rigid
+            << "\n  misses at 1.2:" << m.at_default.misses << "\n"
+            << describe (fixed);
   return m;
 }
 
@@ -262,8 +269,9 @@ TEST_P (KinematicConesOnBodies, MeasuredAgainstTheIssueBars)
   const Score& d = m.at_default;
   ASSERT_GE (d.joints, 8) << "too few articulated joints inside cones: the test would check little";
   EXPECT_EQ (d.outside, 0) << "a bending limb joint lies beyond the end of its cone";
-  const bool bar_reached = (std::string (param.preset) == "human" || std::string (param.preset) == "octopus") &&
-                           param.noise == 0.0;
+  const bool bar_reached
+      = (std::string (param.preset) == "human" || std::string (param.preset) == "octopus")
+        && param.noise == 0.0;
   if (bar_reached)
   {
     EXPECT_EQ (d.joints_found, d.joints) << "issue 5 bar 1:" << d.misses;
@@ -276,11 +284,12 @@ TEST_P (KinematicConesOnBodies, MeasuredAgainstTheIssueBars)
   EXPECT_LE (m.auto_theta_r, 2.0);
 }
 
-INSTANTIATE_TEST_SUITE_P (Bodies, KinematicConesOnBodies,
-                          ::testing::Values (BodyCase{"human", 101, 0.0}, BodyCase{"human", 102, 0.005},
-                                             BodyCase{"quadruped", 103, 0.0}, BodyCase{"quadruped", 104, 0.005},
-                                             BodyCase{"octopus", 105, 0.0}, BodyCase{"octopus", 106, 0.005}),
-                          caseName);
+INSTANTIATE_TEST_SUITE_P (
+    Bodies, KinematicConesOnBodies,
+    ::testing::Values (BodyCase{ "human", 101, 0.0 }, BodyCase{ "human", 102, 0.005 },
+                       BodyCase{ "quadruped", 103, 0.0 }, BodyCase{ "quadruped", 104, 0.005 },
+                       BodyCase{ "octopus", 105, 0.0 }, BodyCase{ "octopus", 106, 0.005 }),
+    caseName);
 
 TEST (KinematicConeEstimator, PaperDefaultsGiveConsistentConesLabelsAndOverlaps)
 {
@@ -305,7 +314,8 @@ TEST (KinematicConeEstimator, PaperDefaultsGiveConsistentConesLabelsAndOverlaps)
   {
     // A^0 holds the leaf; every limb cone of a human ends where the body branches.
     ASSERT_GT (cone.cone.annulusCount (), 2);
-    EXPECT_TRUE (std::binary_search (cone.cone.annuli[0].begin (), cone.cone.annuli[0].end (), cone.leaf_vertex));
+    EXPECT_TRUE (std::binary_search (cone.cone.annuli[0].begin (), cone.cone.annuli[0].end (),
+                                     cone.leaf_vertex));
     EXPECT_TRUE (cone.cone.ends_at_branch);
     // Areas tile the annuli in order from the leaf, the leaf's area is rigid, kinds alternate
     // (contiguous non-rigid clusters form one area).
@@ -327,7 +337,8 @@ TEST (KinematicConeEstimator, PaperDefaultsGiveConsistentConesLabelsAndOverlaps)
       }
       if (area.kind == AreaKind::Rigid && a > 0)
       {
-        EXPECT_GE (area.last_annulus - area.first_annulus, 1) << "a rigid area is a cluster of two or more annuli";
+        EXPECT_GE (area.last_annulus - area.first_annulus, 1)
+            << "a rigid area is a cluster of two or more annuli";
       }
     }
     std::set<int> in_cone;
@@ -349,7 +360,8 @@ TEST (KinematicConeEstimator, PaperDefaultsGiveConsistentConesLabelsAndOverlaps)
     }
   }
   EXPECT_GT (overlapping, 0);
-  EXPECT_GT (undefined, 0) << "the trunk below the branching is in no cone (Step III.ii's undefined area)";
+  EXPECT_GT (undefined, 0)
+      << "the trunk below the branching is in no cone (Step III.ii's undefined area)";
 }
 
 TEST (KinematicConeEstimator, AutomaticThresholdMaximisesClusteredSubSurfaces)
@@ -461,7 +473,8 @@ TEST (KinematicConeEstimator, ALostConeIsMappedIntoTheIntervalAndSharesItsLabels
   // Same connectivity in both intervals: the mapped annuli are nearly the same vertices (the
   // nearest vertex one frame later is sometimes a neighbour, so an annulus may shift by one).
   ASSERT_GE (mapped->cone.annulusCount (), lost.cone.annulusCount () - 1);
-  std::vector<int> annulus_of (static_cast<std::size_t> (s.interval->frames[0].vertexCount ()), -100);
+  std::vector<int> annulus_of (static_cast<std::size_t> (s.interval->frames[0].vertexCount ()),
+                               -100);
   int original = 0, mapped_count = 0, close = 0;
   for (int k = 0; k < lost.cone.annulusCount (); ++k)
     for (int v : lost.cone.annuli[k])
@@ -490,7 +503,8 @@ TEST (KinematicConeEstimator, ALostConeIsMappedIntoTheIntervalAndSharesItsLabels
     };
     const int shared = std::min (cone.cone.annulusCount (), other->cone.annulusCount ());
     for (int k = 0; k < shared; ++k)
-      EXPECT_EQ (kindAt (cone, k), kindAt (*other, k)) << "track " << cone.track << " annulus " << k;
+      EXPECT_EQ (kindAt (cone, k), kindAt (*other, k))
+          << "track " << cone.track << " annulus " << k;
   }
 }
 
@@ -504,7 +518,8 @@ TEST (KinematicConeEstimator, AnErroneousConeIsRejectedAndReplacedByTheMappedOne
   const int mid = gt.joints[gt.joints[tip].parent].parent;  // two joints up from the tip
   const int reference = kFrames / 2 + kFrames / 4;
   std::vector<Leaf> second = s.interval->leaves;
-  second[1].reference_vertex = nearestVertex (s.interval->frames[reference], *gt.positions[reference][mid]);
+  second[1].reference_vertex
+      = nearestVertex (s.interval->frames[reference], *gt.positions[reference][mid]);
   KinematicConeEstimator estimator;
   configure (estimator);
   estimator.setInputIntervals (twoIntervals (s, second));

@@ -31,7 +31,8 @@ randomMotion (std::mt19937& random)
   std::uniform_real_distribution<double> uniform (-1.0, 1.0);
   Eigen::Vector3d axis (uniform (random), uniform (random), uniform (random));
   RigidMotion motion;
-  motion.rotation = Eigen::AngleAxisd (3.0 * uniform (random), axis.normalized ()).toRotationMatrix ();
+  motion.rotation
+      = Eigen::AngleAxisd (3.0 * uniform (random), axis.normalized ()).toRotationMatrix ();
   motion.translation = Eigen::Vector3d (uniform (random), uniform (random), uniform (random));
   return motion;
 }
@@ -104,7 +105,8 @@ TEST (RigidMotion, NeverReturnsAReflection)
   to.col (2).setConstant (0.0);
   const RigidMotion fit = fitRigidMotion (from, to, allOf (from));
   EXPECT_NEAR (fit.rotation.determinant (), 1.0, 1e-12);
-  EXPECT_LT ((fit.rotation * fit.rotation.transpose () - Eigen::Matrix3d::Identity ()).norm (), 1e-12);
+  EXPECT_LT ((fit.rotation * fit.rotation.transpose () - Eigen::Matrix3d::Identity ()).norm (),
+             1e-12);
 }
 
 TEST (RigidMotion, DegenerateSetsGiveIdentityOrTranslation)
@@ -139,7 +141,8 @@ TEST (RigidMotion, CeresSumOfNormsAgreesWithKabschOnRigidAndGaussianData)
         to (i, c) += gaussian (random);
     const RigidMotion kabsch = fitRigidMotion (from, to, allOf (from));
     const RigidMotion norms = fitRigidMotion (from, to, allOf (from), RigidFitMethod::SumOfNorms);
-    EXPECT_LE (sumOfResidualNorms (norms, from, to, allOf (from)), sumOfResidualNorms (kabsch, from, to, allOf (from)));
+    EXPECT_LE (sumOfResidualNorms (norms, from, to, allOf (from)),
+               sumOfResidualNorms (kabsch, from, to, allOf (from)));
     EXPECT_LT (rotationDifference (norms.rotation, kabsch.rotation), 0.02);
     EXPECT_LT ((norms.translation - kabsch.translation).norm (), 0.01);
   }
@@ -183,5 +186,7 @@ TEST (MergeError, NoiseFloorMakesARigidNoiseFreeAnnulusMerge)
   const RigidMotion own = fitRigidMotion (from, to, second);
   const RigidMotion other = fitRigidMotion (from, to, first);
   const double floor = 1e-4 * static_cast<double> (second.size ());
-  EXPECT_NEAR (mergeError (castError (from, to, second, other), selfError (from, to, second, own), floor), 1.0, 1e-6);
+  EXPECT_NEAR (
+      mergeError (castError (from, to, second, other), selfError (from, to, second, own), floor),
+      1.0, 1e-6);
 }

@@ -52,14 +52,16 @@ connectedPieces (const TriangleMesh& mesh, const std::vector<int>& vertices)
 }
 
 Cone
-partitionCone (const TriangleMesh& mesh, const Eigen::VectorXd& distances, int leaf_vertex, double width,
-               int min_piece_vertices)
+partitionCone (const TriangleMesh& mesh, const Eigen::VectorXd& distances, int leaf_vertex,
+               double width, int min_piece_vertices)
 {
   if (distances.size () != mesh.vertexCount ())
-    throw KinematicsException ("cone partition: " + std::to_string (distances.size ()) + " distances for " +
-                               std::to_string (mesh.vertexCount ()) + " vertices");
+    throw KinematicsException ("cone partition: " + std::to_string (distances.size ())
+                               + " distances for " + std::to_string (mesh.vertexCount ())
+                               + " vertices");
   if (leaf_vertex < 0 || leaf_vertex >= mesh.vertexCount ())
-    throw KinematicsException ("cone partition: leaf vertex " + std::to_string (leaf_vertex) + " out of range");
+    throw KinematicsException ("cone partition: leaf vertex " + std::to_string (leaf_vertex)
+                               + " out of range");
   if (!(width > 0.0) || !std::isfinite (width))
     throw KinematicsException ("cone partition: the annulus width must be positive and finite");
 

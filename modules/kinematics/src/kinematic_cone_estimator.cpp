@@ -43,14 +43,17 @@ struct AnnulusRange
 class ConeMotion
 {
 public:
-  ConeMotion (const MeshSequence& frames, const Cone& cone, RigidFitMethod method, double floor_per_vertex,
-              int frame_step)
-    : frames_ (frames), cone_ (cone), method_ (method), floor_per_vertex_ (floor_per_vertex), step_ (frame_step)
+  ConeMotion (const MeshSequence& frames, const Cone& cone, RigidFitMethod method,
+              double floor_per_vertex, int frame_step)
+      : frames_ (frames), cone_ (cone), method_ (method), floor_per_vertex_ (floor_per_vertex),
+        step_ (frame_step)
   {
     const int annuli = cone.annulusCount ();
     const int pairs = std::max (0, frames.size () - step_);
-    moments_.assign (static_cast<std::size_t> (annuli), std::vector<PointPairMoments> (static_cast<std::size_t> (pairs)));
-    self_.assign (static_cast<std::size_t> (annuli), std::vector<double> (static_cast<std::size_t> (pairs), 0.0));
+    moments_.assign (static_cast<std::size_t> (annuli),
+                     std::vector<PointPairMoments> (static_cast<std::size_t> (pairs)));
+    self_.assign (static_cast<std::size_t> (annuli),
+                  std::vector<double> (static_cast<std::size_t> (pairs), 0.0));
     for (int k = 0; k < annuli; ++k)
       for (int p = 0; p < pairs; ++p)
       {
@@ -65,14 +68,14 @@ public:
       }
   }
 
-  /** Eq. (12) of annulus k against the cluster first .. k - 1. */
+  /** The averaged merge-error of annulus k against the cluster first .. k - 1. */
   double
   averagedMerge (int first, int k)
   {
     return memoised (forward_, first, k, k, first, k);
   }
 
-  /** Eq. (12) of annulus k - 1 against annulus k alone (the test read backwards). */
+  /** The averaged merge-error of annulus k - 1 against annulus k alone (read backwards). */
   double
   averagedMergeBackward (int k)
   {
@@ -86,9 +89,8 @@ private:
   /** The averaged merge-error of annulus \a tested moved by the motion of annuli
     * cluster_first .. cluster_end - 1, memoised in \a memo under (key_a, key_b).
     */
-  double
-  memoised (std::map<std::pair<int, int>, double>& memo, int key_a, int key_b, int tested, int cluster_first,
-            int cluster_end)
+  double memoised (std::map<std::pair<int, int>, double>& memo, int key_a, int key_b, int tested,
+                   int cluster_first, int cluster_end)
   {
     const auto key = std::make_pair (key_a, key_b);
     const auto found = memo.find (key);
@@ -101,7 +103,8 @@ private:
     std::vector<int> cluster_vertices;
     if (method_ == RigidFitMethod::SumOfNorms)
       for (int a = cluster_first; a < cluster_end; ++a)
-        cluster_vertices.insert (cluster_vertices.end (), cone_.annuli[a].begin (), cone_.annuli[a].end ());
+        cluster_vertices.insert (cluster_vertices.end (), cone_.annuli[a].begin (),
+                                 cone_.annuli[a].end ());
     for (int p = 0; p < pairs; ++p)
     {
       const Vertices& from = frames_[p].vertices ();
@@ -135,11 +138,13 @@ private:
   * Fills merge_errors (NaN for the annuli that start a cluster).
   */
 std::vector<AnnulusRange>
-clusterAnnuli (ConeMotion& motion, double theta_r, bool symmetric_seed, std::vector<double>* merge_errors)
+clusterAnnuli (ConeMotion& motion, double theta_r, bool symmetric_seed,
+               std::vector<double>* merge_errors)
 {
   const int count = motion.annulusCount ();
   if (merge_errors)
-    merge_errors->assign (static_cast<std::size_t> (count), std::numeric_limits<double>::quiet_NaN ());
+    merge_errors->assign (static_cast<std::size_t> (count),
+                          std::numeric_limits<double>::quiet_NaN ());
   std::vector<AnnulusRange> clusters;
   int first = 0;
   int k = 1;
@@ -185,19 +190,23 @@ validateInterval (const AlignedInterval& interval, int index)
   if (interval.frames.empty ())
     throw KinematicsException (where + "no frames");
   if (!interval.frames.sharesConnectivity ())
-    throw KinematicsException (where + "the frames do not share one connectivity (Step II's output is expected)");
+    throw KinematicsException (
+        where + "the frames do not share one connectivity (Step II's output is expected)");
   if (interval.frames.size () != interval.interval.size ())
-    throw KinematicsException (where + std::to_string (interval.frames.size ()) + " frames for an interval of " +
-                               std::to_string (interval.interval.size ()));
+    throw KinematicsException (where + std::to_string (interval.frames.size ())
+                               + " frames for an interval of "
+                               + std::to_string (interval.interval.size ()));
   if (!interval.interval.contains (interval.reference_frame))
-    throw KinematicsException (where + "reference frame " + std::to_string (interval.reference_frame) +
-                                   " outside the interval",
+    throw KinematicsException (where + "reference frame "
+                                   + std::to_string (interval.reference_frame)
+                                   + " outside the interval",
                                {}, interval.reference_frame);
   const int vertices = interval.frames[0].vertexCount ();
   for (std::size_t l = 0; l < interval.leaves.size (); ++l)
     if (interval.leaves[l].reference_vertex < 0 || interval.leaves[l].reference_vertex >= vertices)
-      throw KinematicsException (where + "leaf " + std::to_string (l) + " has vertex " +
-                                     std::to_string (interval.leaves[l].reference_vertex) + " out of range",
+      throw KinematicsException (where + "leaf " + std::to_string (l) + " has vertex "
+                                     + std::to_string (interval.leaves[l].reference_vertex)
+                                     + " out of range",
                                  {}, interval.reference_frame);
 }
 
@@ -223,8 +232,9 @@ referenceOf (const AlignedInterval& interval)
 }
 
 /** Section 6.1.1.2: mutual nearest leaves at the boundary frames, the last frame of \a a and
-  * the first of \a b. Unlike section 5.1's tracking, normals are not compared: eq. (7) judges
-  * the pairs, and an erroneous leaf (on the side of a limb) has a normal unlike the tip's.
+  * the first of \a b. Unlike section 5.1's tracking, normals are not compared: the theta
+  * test judges the pairs, and an erroneous leaf (on the side of a limb) has a normal unlike
+  * the tip's.
   * Returns (cone in a, cone in b).
   */
 std::vector<std::pair<int, int>>
@@ -303,7 +313,8 @@ mapCone (const Cone& cone, const AlignedInterval& from, const AlignedInterval& t
     for (int u = 0; u < source.vertexCount (); ++u)
     {
       const double d = (source.vertices ().row (u) - target.vertices ().row (v)).squaredNorm ();
-      if (d < best_distance && source.vertexNormals ().row (u).dot (target.vertexNormals ().row (v)) > 0.0)
+      if (d < best_distance
+          && source.vertexNormals ().row (u).dot (target.vertexNormals ().row (v)) > 0.0)
       {
         best_distance = d;
         best = u;
@@ -392,7 +403,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   if (!(width_fraction_ > 0.0) || width_fraction_ > 1.0)
     throw KinematicsException ("kinematic cones: the annulus width fraction must be in (0, 1]");
   if (!(noise_floor_ > 0.0) || !std::isfinite (noise_floor_))
-    throw KinematicsException ("kinematic cones: the noise floor must be positive (it guards eq. 11 against 0 / 0)");
+    throw KinematicsException (
+        "kinematic cones: the noise floor must be positive (it guards eq. 11 against 0 / 0)");
   if (frame_step_ < 1)
     throw KinematicsException ("kinematic cones: the frame step must be at least 1");
   if (!(leaf_match_distance_ > 0.0))
@@ -422,7 +434,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
           largest = std::max (largest, distances[v]);
       // A leaf alone in its component has no extent: one annulus of any width.
       const double width = largest > 0.0 ? width_fraction_ * largest : 1.0;
-      work[i].cones.push_back (partitionCone (reference, distances, leaf_vertex, width, min_piece_vertices_));
+      work[i].cones.push_back (
+          partitionCone (reference, distances, leaf_vertex, width, min_piece_vertices_));
       work[i].leaf_of.push_back (static_cast<int> (l));
       work[i].rejected.push_back (false);
       work[i].track.push_back (-1);
@@ -439,13 +452,16 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   {
     for (std::size_t i = 0; i + 1 < work.size (); ++i)
     {
-      const double theta = leaf_match_distance_ * referenceOf (*work[i].input).boundingBoxDiagonal ();
+      const double theta
+          = leaf_match_distance_ * referenceOf (*work[i].input).boundingBoxDiagonal ();
       const TriangleMesh& end = work[i].input->frames[work[i].input->frames.size () - 1];
       const TriangleMesh& begin = work[i + 1].input->frames[0];
       for (const auto& [a, b] : matchLeaves (work[i], work[i + 1]))
       {
         // Eq. (7): a matched pair whose leaves are farther apart than theta is not reliable.
-        const double gap = (end.vertex (work[i].cones[a].leaf_vertex) - begin.vertex (work[i + 1].cones[b].leaf_vertex)).norm ();
+        const double gap = (end.vertex (work[i].cones[a].leaf_vertex)
+                            - begin.vertex (work[i + 1].cones[b].leaf_vertex))
+                               .norm ();
         if (gap > theta)
         {
           // The erroneous cone has fewer annuli (a bone runs along the long axis, Fig. 9); on a
@@ -492,7 +508,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
         {
           if (present (work[to], track) >= 0)
             continue;
-          Cone mapped = mapCone (work[from].cones[present (work[from], track)], *work[from].input, *work[to].input, forward);
+          Cone mapped = mapCone (work[from].cones[present (work[from], track)], *work[from].input,
+                                 *work[to].input, forward);
           if (mapped.annuli.empty () || mapped.leaf_vertex < 0)
             continue;
           work[to].cones.push_back (std::move (mapped));
@@ -511,7 +528,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     const double floor_per_vertex = noise_floor_ * referenceOf (interval).boundingBoxDiagonal ();
     const int step = std::min (frame_step_, std::max (1, interval.frames.size () - 1));
     for (const Cone& cone : w.cones)
-      w.motions.push_back (std::make_unique<ConeMotion> (interval.frames, cone, fit_method_, floor_per_vertex, step));
+      w.motions.push_back (std::make_unique<ConeMotion> (interval.frames, cone, fit_method_,
+                                                         floor_per_vertex, step));
   }
   reportProgress (progress_, "cones", 1, 2);
 
@@ -522,7 +540,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   if (automatic_)
   {
     int best = -1;
-    const int steps = static_cast<int> (std::floor ((sweep_highest_ - sweep_lowest_) / sweep_step_ + 1e-9));
+    const int steps
+        = static_cast<int> (std::floor ((sweep_highest_ - sweep_lowest_) / sweep_step_ + 1e-9));
     for (int s = 0; s <= steps; ++s)
     {
       const double theta = sweep_lowest_ + s * sweep_step_;
@@ -530,11 +549,13 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       for (IntervalWork& w : work)
         for (std::size_t c = 0; c < w.motions.size (); ++c)
           if (!w.rejected[c])
-            score.clustered_sub_surfaces += countClustered (clusterAnnuli (*w.motions[c], theta, symmetric_seed_, nullptr));
+            score.clustered_sub_surfaces
+                += countClustered (clusterAnnuli (*w.motions[c], theta, symmetric_seed_, nullptr));
       result.sweep.push_back (score);
-      const bool better = score.clustered_sub_surfaces > best ||
-                          (score.clustered_sub_surfaces == best &&
-                           std::abs (theta - merge_threshold_) < std::abs (result.theta_r - merge_threshold_));
+      const bool better = score.clustered_sub_surfaces > best
+                          || (score.clustered_sub_surfaces == best
+                              && std::abs (theta - merge_threshold_)
+                                     < std::abs (result.theta_r - merge_threshold_));
       if (better)
       {
         best = score.clustered_sub_surfaces;
@@ -587,7 +608,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       if (work[i].rejected[c])
         out.rejected_leaves.push_back (work[i].leaf_of[c]);
     out.labels.assign (static_cast<std::size_t> (reference.vertexCount ()), -1);
-    std::vector<bool> label_is_non_rigid (static_cast<std::size_t> (reference.vertexCount ()), false);
+    std::vector<bool> label_is_non_rigid (static_cast<std::size_t> (reference.vertexCount ()),
+                                          false);
     int next_label = 0;
     for (KinematicCone& cone : cones[i])
     {

@@ -6,7 +6,8 @@ namespace pcl {
 namespace kinematics {
 
 double
-selfError (const Vertices& from, const Vertices& to, const std::vector<int>& annulus, const RigidMotion& own_motion)
+selfError (const Vertices& from, const Vertices& to, const std::vector<int>& annulus,
+           const RigidMotion& own_motion)
 {
   // Eq. (9): self-error, e (V^k (t), V^k (t + 1)) under the annulus' own rigid motion.
   return sumOfResidualNorms (own_motion, from, to, annulus);

@@ -82,13 +82,16 @@ fitRigidMotion (const PointPairMoments& moments)
   const Eigen::Vector3d centroid_from = moments.sum_from / n;
   const Eigen::Vector3d centroid_to = moments.sum_to / n;
   // Cross-covariance about the centroids, H = sum (x - cx) (y - cy)^T.
-  const Eigen::Matrix3d covariance = moments.sum_from_to - n * centroid_from * centroid_to.transpose ();
+  const Eigen::Matrix3d covariance
+      = moments.sum_from_to - n * centroid_from * centroid_to.transpose ();
   if (moments.count >= 2 && covariance.norm () > 0.0)
   {
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd (covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd (covariance,
+                                                 Eigen::ComputeFullU | Eigen::ComputeFullV);
     // Kabsch: R = V diag (1, 1, sign det (V U^T)) U^T, never a reflection.
     Eigen::Matrix3d correction = Eigen::Matrix3d::Identity ();
-    correction (2, 2) = (svd.matrixV () * svd.matrixU ().transpose ()).determinant () < 0.0 ? -1.0 : 1.0;
+    correction (2, 2)
+        = (svd.matrixV () * svd.matrixU ().transpose ()).determinant () < 0.0 ? -1.0 : 1.0;
     motion.rotation = svd.matrixV () * correction * svd.matrixU ().transpose ();
   }
   motion.translation = centroid_to - motion.rotation * centroid_from;
@@ -154,12 +157,14 @@ fitRigidMotionSumOfNorms (const Vertices& from, const Vertices& to, const std::v
   RigidMotion refined;
   // x -> delta (R0 x + T0 - c) + t
   refined.rotation = delta * start.rotation;
-  refined.translation = delta * (start.translation - centroid) + Eigen::Vector3d (translation[0], translation[1], translation[2]);
+  refined.translation = delta * (start.translation - centroid)
+                        + Eigen::Vector3d (translation[0], translation[1], translation[2]);
   return sumOfResidualNorms (refined, from, to, indices) < start_cost ? refined : start;
 }
 
 RigidMotion
-fitRigidMotion (const Vertices& from, const Vertices& to, const std::vector<int>& indices, RigidFitMethod method)
+fitRigidMotion (const Vertices& from, const Vertices& to, const std::vector<int>& indices,
+                RigidFitMethod method)
 {
   const RigidMotion least_squares = fitRigidMotion (from, to, indices);
   if (method == RigidFitMethod::LeastSquares)

@@ -47,8 +47,8 @@ connectedPieces (const TriangleMesh& mesh, const std::vector<int>& vertices);
   * is not positive.
   */
 Cone
-partitionCone (const TriangleMesh& mesh, const Eigen::VectorXd& distances, int leaf_vertex, double width,
-               int min_piece_vertices = 1);
+partitionCone (const TriangleMesh& mesh, const Eigen::VectorXd& distances, int leaf_vertex,
+               double width, int min_piece_vertices = 1);
 
 }  // namespace kinematics
 }  // namespace pcl

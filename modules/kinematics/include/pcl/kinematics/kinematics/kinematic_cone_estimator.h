@@ -51,7 +51,10 @@ public:
 
   /** \brief The intervals to process (Step II's output), in sequence order. */
   void
-  setInputIntervals (const std::vector<AlignedInterval::ConstPtr>& intervals) { intervals_ = intervals; }
+  setInputIntervals (const std::vector<AlignedInterval::ConstPtr>& intervals)
+  {
+    intervals_ = intervals;
+  }
 
   /** \brief The intervals to process, copied. */
   void

@@ -11,7 +11,8 @@ namespace kinematics {
   * rigid motion \a own_motion (fitted on \a annulus), summed over its vertices.
   */
 double
-selfError (const Vertices& from, const Vertices& to, const std::vector<int>& annulus, const RigidMotion& own_motion);
+selfError (const Vertices& from, const Vertices& to, const std::vector<int>& annulus,
+           const RigidMotion& own_motion);
 
 /** \brief Cast-error of an annulus between two frames (eq. 10): the residual of its own
   * vertices moved by \a cluster_motion, the rigid motion of the adjacent sub-surface.
