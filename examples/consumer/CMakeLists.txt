@@ -6,4 +6,7 @@ project(pcl_kinematics_consumer LANGUAGES C CXX)
 find_package(pcl_kinematics REQUIRED)
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE pcl_kinematics::io)
+# Every module, so that the package is checked to carry each one's dependencies.
+target_link_libraries(consumer PRIVATE
+  pcl_kinematics::io pcl_kinematics::topology pcl_kinematics::alignment
+  pcl_kinematics::kinematics pcl_kinematics::synthetic pcl_kinematics::evaluation)

@@ -2,6 +2,8 @@
 // the round trip a PCL user does first.
 #include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/io/pcl_conversions.h>
+#include <pcl/kinematics/synthetic/primitives.h>
+#include <pcl/kinematics/topology/topology_segmenter.h>
 
 #include <cstdio>
 #include <string>
@@ -20,5 +22,15 @@ main (int argc, char** argv)
   const pcl::PolygonMesh polygon_mesh = pcl::kinematics::io::toPolygonMesh (mesh);
   std::printf ("%d vertices, %zu polygons, Euler characteristic %d\n", mesh.vertexCount (),
                polygon_mesh.polygons.size (), mesh.topology ().eulerCharacteristic ());
-  return mesh.vertexCount () == 4 && polygon_mesh.polygons.size () == 4 ? 0 : 1;
+
+  // Step I on a two-frame sequence: a sphere, then a torus (a change of genus).
+  auto sequence = std::make_shared<pcl::kinematics::MeshSequence> ();
+  sequence->addFrame (pcl::kinematics::synthetic::makeIcosphere (1.0, 3));
+  sequence->addFrame (pcl::kinematics::synthetic::makeTorus (2.0, 0.5, 48, 16));
+  pcl::kinematics::TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequence);
+  std::vector<pcl::kinematics::Interval> intervals;
+  segmenter.segment (intervals);
+  std::printf ("%zu intervals\n", intervals.size ());
+  return mesh.vertexCount () == 4 && polygon_mesh.polygons.size () == 4 && intervals.size () == 2 ? 0 : 1;
 }
