@@ -3,4 +3,5 @@ pcl_kinematics_add_test(alignment
     test_arap_deformation.cpp
     test_geodesic_correspondence.cpp
     test_geodesic_aligner.cpp
-  LIBS pcl_kinematics::alignment pcl_kinematics::synthetic Threads::Threads)
+    test_aligner_real_data.cpp
+  LIBS pcl_kinematics::alignment pcl_kinematics::synthetic pcl_kinematics::io Threads::Threads)

@@ -10,6 +10,8 @@
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/synthetic/primitives.h>
 
+#include "retriangulate.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,71 +68,6 @@ tipJoints (const Skeleton& skeleton)
     if (skeleton.degree (j) == 1)
       tips.push_back (j);
   return tips;
-}
-
-/** A frame re-triangulated independently of the others: one new vertex at a random point
-  * (random barycentric coordinates) of every face, and for every old vertex its ring of
-  * face points triangulated as a fan from a random corner (the dual polygon). No old vertex
-  * survives, and every new vertex lies on the old surface.
-  */
-struct Retriangulated
-{
-  TriangleMesh mesh;
-  std::vector<int> face;                 // old face of each new vertex
-  std::vector<Eigen::Vector3d> weights;  // its barycentric coordinates in that face
-};
-
-Retriangulated
-retriangulate (const TriangleMesh& mesh, std::mt19937& rng)
-{
-  const Faces& faces = mesh.faces ();
-  const int n = mesh.vertexCount ();
-  Retriangulated out;
-  std::uniform_real_distribution<double> uniform (0.15, 1.0);
-  Vertices points (faces.rows (), 3);
-  for (Eigen::Index f = 0; f < faces.rows (); ++f)
-  {
-    Eigen::Vector3d w (uniform (rng), uniform (rng), uniform (rng));
-    w /= w.sum ();
-    points.row (f) = (w[0] * mesh.vertex (faces (f, 0)) + w[1] * mesh.vertex (faces (f, 1)) +
-                      w[2] * mesh.vertex (faces (f, 2)))
-                         .transpose ();
-    out.face.push_back (static_cast<int> (f));
-    out.weights.push_back (w);
-  }
-  // Around vertex v the faces follow each other as (v, a, b) -> (v, b, c): key "a" to the face.
-  std::vector<std::map<int, int>> next_face (static_cast<std::size_t> (n));
-  for (Eigen::Index f = 0; f < faces.rows (); ++f)
-    for (int k = 0; k < 3; ++k)
-      next_face[faces (f, k)][faces (f, (k + 1) % 3)] = static_cast<int> (f);
-  std::vector<Eigen::RowVector3i> triangles;
-  for (int v = 0; v < n; ++v)
-  {
-    if (next_face[v].empty ())
-      continue;
-    std::vector<int> ring;
-    int f = next_face[v].begin ()->second;
-    for (std::size_t guard = 0; guard <= next_face[v].size (); ++guard)
-    {
-      ring.push_back (f);
-      int k = 0;
-      while (faces (f, k) != v)
-        ++k;
-      const auto it = next_face[v].find (faces (f, (k + 2) % 3));
-      if (it == next_face[v].end () || it->second == ring.front ())
-        break;
-      f = it->second;
-    }
-    const int m = static_cast<int> (ring.size ());
-    const int start = std::uniform_int_distribution<int> (0, m - 1) (rng);
-    for (int i = 1; i + 1 < m; ++i)
-      triangles.emplace_back (ring[start], ring[(start + i) % m], ring[(start + i + 1) % m]);
-  }
-  Faces new_faces (static_cast<Eigen::Index> (triangles.size ()), 3);
-  for (std::size_t i = 0; i < triangles.size (); ++i)
-    new_faces.row (static_cast<Eigen::Index> (i)) = triangles[i];
-  out.mesh = TriangleMesh (std::move (points), std::move (new_faces));
-  return out;
 }
 
 double
@@ -291,11 +228,11 @@ TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
   const auto [preset, seed] = GetParam ();
   const synthetic::SyntheticSequence truth = generate (preset, static_cast<std::uint64_t> (seed), true);
   std::mt19937 rng (static_cast<unsigned> (seed));
-  std::vector<Retriangulated> frames;
+  std::vector<test::Retriangulated> frames;
   auto input = std::make_shared<MeshSequence> ();
   for (int f = 0; f < kWindow; ++f)
   {
-    frames.push_back (retriangulate (truth.frames[f], rng));
+    frames.push_back (test::retriangulate (truth.frames[f], rng));
     input->addFrame (frames.back ().mesh);
   }
   ASSERT_FALSE (input->sharesConnectivity ());
@@ -311,17 +248,14 @@ TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
   EXPECT_EQ (result.leaves.size (), tipJoints (truth.ground_truth).size ());
 
   const double diagonal = truth.frames[0].boundingBoxDiagonal ();
-  const Retriangulated& reference = frames[result.reference_frame];
+  const test::Retriangulated& reference = frames[result.reference_frame];
   std::vector<double> errors;
   for (int f = 0; f < kWindow; ++f)
   {
     const TriangleMesh& skinned = truth.frames[f];
     for (int v = 0; v < reference.mesh.vertexCount (); ++v)
     {
-      const Eigen::RowVector3i corners = skinned.faces ().row (reference.face[v]);
-      const Eigen::Vector3d& w = reference.weights[v];
-      const Eigen::Vector3d where =
-          w[0] * skinned.vertex (corners[0]) + w[1] * skinned.vertex (corners[1]) + w[2] * skinned.vertex (corners[2]);
+      const Eigen::Vector3d where = test::truePosition (reference, v, skinned);
       errors.push_back ((result.frames[f].vertex (v) - where).norm () / diagonal);
     }
     if (std::getenv ("PCL_KINEMATICS_TEST_VERBOSE"))
