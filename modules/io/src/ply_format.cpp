@@ -2,6 +2,7 @@
 // body as ASCII text or as little- or big-endian binary. Any element and property layout is
 // read; only vertex x/y/z (+ label, red/green/blue) and the face index list are kept.
 
+#include "byte_order.h"
 #include "mesh_formats.h"
 #include "text_parsing.h"
 
@@ -23,7 +24,6 @@ namespace io {
 namespace detail {
 namespace {
 
-constexpr bool kHostIsLittleEndian = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
 
 enum class PlyType { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
@@ -593,17 +593,6 @@ readBody (const PlyHeader& header, std::size_t body_size, Reader& reader, RawMes
   }
 }
 
-template <typename T>
-void
-appendBinary (std::string& out, T value)
-{
-  char bytes[sizeof (T)];
-  std::memcpy (bytes, &value, sizeof (T));
-  if (!kHostIsLittleEndian)
-    std::reverse (bytes, bytes + sizeof (T));
-  out.append (bytes, sizeof (T));
-}
-
 }  // namespace
 
 RawMesh
@@ -695,18 +684,18 @@ formatPly (const TriangleMesh& mesh, const MeshAttributes& attributes, bool asci
   for (Eigen::Index v = 0; v < vertices.rows (); ++v)
   {
     for (int c = 0; c < 3; ++c)
-      appendBinary (out, vertices (v, c));
+      appendLittleEndian (out, vertices (v, c));
     if (with_labels)
-      appendBinary (out, static_cast<std::int32_t> (attributes.labels[v]));
+      appendLittleEndian (out, static_cast<std::int32_t> (attributes.labels[v]));
     if (with_colors)
       for (int c = 0; c < 3; ++c)
-        appendBinary (out, attributes.colors[v][c]);
+        appendLittleEndian (out, attributes.colors[v][c]);
   }
   for (Eigen::Index f = 0; f < faces.rows (); ++f)
   {
-    appendBinary (out, static_cast<std::uint8_t> (3));
+    appendLittleEndian (out, static_cast<std::uint8_t> (3));
     for (int c = 0; c < 3; ++c)
-      appendBinary (out, static_cast<std::int32_t> (faces (f, c)));
+      appendLittleEndian (out, static_cast<std::int32_t> (faces (f, c)));
   }
   return out;
 }

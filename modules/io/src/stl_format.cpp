@@ -3,6 +3,7 @@
 // `endsolid`). A file is binary when its size is exactly 84 + 50 * count, whatever its first
 // bytes say: binary files whose header starts with "solid" exist in the wild.
 
+#include "byte_order.h"
 #include "mesh_formats.h"
 #include "text_parsing.h"
 
@@ -21,33 +22,8 @@ namespace io {
 namespace detail {
 namespace {
 
-constexpr bool kHostIsLittleEndian = __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__;
 constexpr std::size_t kBinaryHeaderSize = 84;
 constexpr std::size_t kBinaryTriangleSize = 50;
-
-template <typename T>
-T
-loadLittleEndian (const char* p)
-{
-  char bytes[sizeof (T)];
-  std::memcpy (bytes, p, sizeof (T));
-  if (!kHostIsLittleEndian)
-    std::reverse (bytes, bytes + sizeof (T));
-  T value;
-  std::memcpy (&value, bytes, sizeof (T));
-  return value;
-}
-
-template <typename T>
-void
-appendLittleEndian (std::string& out, T value)
-{
-  char bytes[sizeof (T)];
-  std::memcpy (bytes, &value, sizeof (T));
-  if (!kHostIsLittleEndian)
-    std::reverse (bytes, bytes + sizeof (T));
-  out.append (bytes, sizeof (T));
-}
 
 bool
 isBinaryStl (std::string_view data)
