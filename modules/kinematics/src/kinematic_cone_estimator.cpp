@@ -4,11 +4,11 @@
 #include <pcl/kinematics/kinematics/merge_error.h>
 
 #include <algorithm>
-#include <deque>
-#include <numeric>
 #include <cmath>
+#include <deque>
 #include <limits>
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -36,7 +36,7 @@ struct AnnulusRange
   int last;
 };
 
-/** The rigid motions of one cone's annuli between consecutive frames, and the averaged
+/** The rigid motions of one cone's annuli between frames t and t + step, and the averaged
   * merge-error of annulus k against the cluster of annuli s .. k - 1 (which is all that the
   * clustering ever asks, so it is memoised and the threshold sweep reuses it).
   */
