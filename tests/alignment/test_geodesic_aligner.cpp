@@ -274,8 +274,8 @@ TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
 }
 
 INSTANTIATE_TEST_SUITE_P (Bodies, RetriangulatedCorrespondence,
-                          ::testing::Values (std::make_pair (std::string ("human"), 202),
-                                             std::make_pair (std::string ("quadruped"), 203)));
+                          ::testing::Values (std::make_pair (std::string ("human"), 212),
+                                             std::make_pair (std::string ("quadruped"), 213)));
 
 /** Issue 4, second bar: varying connectivity, the deformed reference against each frame's own
   * surface, measured independently of the aligner's own residual.
@@ -328,10 +328,10 @@ TEST_P (VaryingConnectivity, DeformedReferenceLiesOnEveryFrame)
 }
 
 INSTANTIATE_TEST_SUITE_P (Bodies, VaryingConnectivity,
-                          ::testing::Values (std::make_tuple (std::string ("human"), 303, 0.0),
-                                             std::make_tuple (std::string ("octopus"), 304, 0.0),
-                                             std::make_tuple (std::string ("human"), 305, 0.005),
-                                             std::make_tuple (std::string ("quadruped"), 306, 0.005)));
+                          ::testing::Values (std::make_tuple (std::string ("human"), 313, 0.0),
+                                             std::make_tuple (std::string ("octopus"), 314, 0.0),
+                                             std::make_tuple (std::string ("human"), 315, 0.005),
+                                             std::make_tuple (std::string ("quadruped"), 316, 0.005)));
 
 TEST (GeodesicAligner, SharedConnectivityIsPassedThrough)
 {
