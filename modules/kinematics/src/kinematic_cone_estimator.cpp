@@ -248,7 +248,7 @@ matchLeaves (const IntervalWork& a, const IntervalWork& b)
     double best_distance = std::numeric_limits<double>::infinity ();
     for (std::size_t c = 0; c < to.cones.size (); ++c)
     {
-      if (to.leaf_of[c] < 0 || to.rejected[c])
+      if (to.rejected[c])
         continue;
       const int v = to.cones[c].leaf_vertex;
       const double d = (from_mesh.vertex (from_vertex) - to_mesh.vertex (v)).norm ();
@@ -263,7 +263,7 @@ matchLeaves (const IntervalWork& a, const IntervalWork& b)
   std::vector<std::pair<int, int>> pairs;
   for (std::size_t c = 0; c < a.cones.size (); ++c)
   {
-    if (a.leaf_of[c] < 0 || a.rejected[c])
+    if (a.rejected[c])
       continue;
     const int m = nearest (end, a.cones[c].leaf_vertex, begin, b);
     if (m >= 0 && nearest (begin, b.cones[m].leaf_vertex, end, a) == static_cast<int> (c))
@@ -450,6 +450,42 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       t = tracks++;
   if (integrate_ && work.size () > 1)
   {
+    auto present = [] (const IntervalWork& w, int track) {
+      for (std::size_t c = 0; c < w.cones.size (); ++c)
+        if (w.track[c] == track && !w.rejected[c])
+          return static_cast<int> (c);
+      return -1;
+    };
+    // Section 6.1.1.4: the cones of interval from whose track interval to lacks are mapped
+    // there (eq. 8).
+    auto mapMissing = [&] (std::size_t from, std::size_t to, bool forward) {
+      std::vector<int> live;
+      for (std::size_t c = 0; c < work[from].cones.size (); ++c)
+        if (!work[from].rejected[c])
+          live.push_back (work[from].track[c]);
+      for (int track : live)
+      {
+        if (present (work[to], track) >= 0)
+          continue;
+        Cone mapped = mapCone (work[from].cones[present (work[from], track)], *work[from].input,
+                               *work[to].input, forward);
+        if (mapped.annuli.empty () || mapped.leaf_vertex < 0)
+          continue;
+        work[to].cones.push_back (std::move (mapped));
+        work[to].leaf_of.push_back (-1);
+        work[to].rejected.push_back (false);
+        work[to].track.push_back (track);
+      }
+    };
+    auto renameTrack = [&] (int from, int to) {
+      for (IntervalWork& w : work)
+        for (int& t : w.track)
+          if (t == from)
+            t = to;
+    };
+    // Forwards: match interval i (its own cones and those mapped into it) with i + 1, reject
+    // erroneous cones, then map what i + 1 lacks; so a cone lost for several intervals is
+    // carried through them and matched again where its leaf reappears.
     for (std::size_t i = 0; i + 1 < work.size (); ++i)
     {
       const double theta
@@ -465,60 +501,30 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
         if (gap > theta)
         {
           // The erroneous cone has fewer annuli (a bone runs along the long axis, Fig. 9); on a
-          // tie, the one of shorter geodesic extent (standing in for the paper's mu range).
+          // tie, a mapped cone before one with a leaf of its own, then the one of shorter
+          // geodesic extent (standing in for the paper's mu range).
           const Cone& ca = work[i].cones[a];
           const Cone& cb = work[i + 1].cones[b];
-          const bool reject_a = ca.annulusCount () != cb.annulusCount ()
-                                    ? ca.annulusCount () < cb.annulusCount ()
-                                    : ca.width * ca.annulusCount () < cb.width * cb.annulusCount ();
-          if (reject_a)
-            work[i].rejected[a] = true;
-          else
-            work[i + 1].rejected[b] = true;
+          const bool mapped_a = work[i].leaf_of[a] < 0, mapped_b = work[i + 1].leaf_of[b] < 0;
+          bool reject_a = ca.width * ca.annulusCount () < cb.width * cb.annulusCount ();
+          if (ca.annulusCount () != cb.annulusCount ())
+            reject_a = ca.annulusCount () < cb.annulusCount ();
+          else if (mapped_a != mapped_b)
+            reject_a = mapped_a;
+          (reject_a ? work[i].rejected[a] : work[i + 1].rejected[b]) = true;
+          // The survivor stands for the extremity the rejected cone was matched to elsewhere.
+          renameTrack (reject_a ? work[i + 1].track[b] : work[i].track[a],
+                       reject_a ? work[i].track[a] : work[i + 1].track[b]);
           continue;
         }
         // Matched: the later cone joins the earlier one's track.
-        const int from = work[i + 1].track[b], to = work[i].track[a];
-        for (IntervalWork& w : work)
-          for (int& t : w.track)
-            if (t == from)
-              t = to;
+        renameTrack (work[i + 1].track[b], work[i].track[a]);
       }
+      mapMissing (i, i + 1, true);
     }
-    // Section 6.1.1.4: a track missing from an interval is mapped there from its neighbour,
-    // forwards then backwards, so that a cone seen in any interval reaches all of them.
-    auto present = [] (const IntervalWork& w, int track) {
-      for (std::size_t c = 0; c < w.cones.size (); ++c)
-        if (w.track[c] == track && !w.rejected[c])
-          return static_cast<int> (c);
-      return -1;
-    };
-    for (int pass = 0; pass < 2; ++pass)
-    {
-      const bool forward = pass == 0;
-      for (std::size_t step = 1; step < work.size (); ++step)
-      {
-        const std::size_t to = forward ? step : work.size () - 1 - step;
-        const std::size_t from = forward ? to - 1 : to + 1;
-        std::vector<int> live;
-        for (std::size_t c = 0; c < work[from].cones.size (); ++c)
-          if (!work[from].rejected[c])
-            live.push_back (work[from].track[c]);
-        for (int track : live)
-        {
-          if (present (work[to], track) >= 0)
-            continue;
-          Cone mapped = mapCone (work[from].cones[present (work[from], track)], *work[from].input,
-                                 *work[to].input, forward);
-          if (mapped.annuli.empty () || mapped.leaf_vertex < 0)
-            continue;
-          work[to].cones.push_back (std::move (mapped));
-          work[to].leaf_of.push_back (-1);
-          work[to].rejected.push_back (false);
-          work[to].track.push_back (track);
-        }
-      }
-    }
+    // Backwards: cones whose leaf first appears in a later interval reach the earlier ones.
+    for (std::size_t i = work.size () - 1; i > 0; --i)
+      mapMissing (i, i - 1, false);
   }
 
   // Rigid motions of the annuli (eqs. 9-10).
@@ -605,7 +611,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     out.interval = interval.interval;
     out.reference_frame = interval.reference_frame;
     for (std::size_t c = 0; c < work[i].cones.size (); ++c)
-      if (work[i].rejected[c])
+      if (work[i].rejected[c] && work[i].leaf_of[c] >= 0)
         out.rejected_leaves.push_back (work[i].leaf_of[c]);
     out.labels.assign (static_cast<std::size_t> (reference.vertexCount ()), -1);
     std::vector<bool> label_is_non_rigid (static_cast<std::size_t> (reference.vertexCount ()),
