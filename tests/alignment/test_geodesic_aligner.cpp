@@ -487,6 +487,28 @@ TEST (SurfaceProjection, ClosestPointsOnASphere)
     EXPECT_NEAR (closest.row (i).norm (), 1.0, 2e-3);
     EXPECT_NEAR (distances[i], std::abs (points.row (i).norm () - 1.0), 2e-3);
   }
+  // Warm-started searches from the vertices found for nearby points give the same answer on
+  // this convex surface, and a missing hint falls back to the tree.
+  std::mt19937 rng (3);
+  std::normal_distribution<double> normal (0.0, 1.0);
+  Vertices cloud (200, 3), moved (200, 3);
+  for (int i = 0; i < 200; ++i)
+  {
+    const Eigen::Vector3d d = Eigen::Vector3d (normal (rng), normal (rng), normal (rng)).normalized ();
+    cloud.row (i) = (1.05 * d).transpose ();
+    moved.row (i) = (0.97 * (d + 0.03 * Eigen::Vector3d (normal (rng), normal (rng), normal (rng))).normalized ()).transpose ();
+  }
+  Vertices first, warm, cold;
+  std::vector<int> hints (200, -1);
+  hints[7] = 1 << 30;
+  projection.projectFrom (cloud, hints, first);
+  EXPECT_TRUE (std::all_of (hints.begin (), hints.end (), [&] (int h) { return h >= 0 && h < sphere.vertexCount (); }));
+  projection.projectFrom (moved, hints, warm);
+  projection.project (moved, cold);
+  EXPECT_LT ((warm - cold).cwiseAbs ().maxCoeff (), 1e-12);
+  std::vector<int> wrong_size (3, -1);
+  EXPECT_THROW (projection.projectFrom (moved, wrong_size, warm), KinematicsException);
+
   const Eigen::Vector3d q = closestPointOnTriangle (Eigen::Vector3d (0.25, 0.25, 1.0), Eigen::Vector3d::Zero (),
                                                     Eigen::Vector3d::UnitX (), Eigen::Vector3d::UnitY ());
   EXPECT_TRUE (q.isApprox (Eigen::Vector3d (0.25, 0.25, 0.0)));

@@ -435,9 +435,10 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
       const TriangleMesh& target = sequence[interval.begin + t];
       projection.setInputMesh (target);
       Vertices closest;
-      projection.project (guess, closest);
-      Vertices targets = closest;
-      if (geodesic_matching)
+      Vertices targets;
+      if (!geodesic_matching)
+        projection.project (guess, targets);
+      else
       {
         double leaf_sum = 0.0;
         GeodesicCoordinates x = coordinatesOf (geodesic, t, leaf_sum);
@@ -454,22 +455,32 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         const double distance_limit =
             rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);
         const double displacement_limit = rejection_factor_ * std::max (median (displacement), mean_edge);
-        int rejected = 0;
+        targets.resize (n, 3);
+        std::vector<int> rejected;
         for (int v = 0; v < n; ++v)
         {
           if (matchable[v] && distance[v] <= distance_limit && displacement[v] <= displacement_limit)
             targets.row (v) = target.vertices ().row (match[v]);
           else
-            ++rejected;
+            rejected.push_back (v);
         }
-        if (rejected > n / 2)
+        // A rejected vertex is pulled to the target surface point closest to its guess.
+        Vertices from (static_cast<Eigen::Index> (rejected.size ()), 3);
+        for (std::size_t k = 0; k < rejected.size (); ++k)
+          from.row (static_cast<Eigen::Index> (k)) = guess.row (rejected[k]);
+        projection.project (from, closest);
+        for (std::size_t k = 0; k < rejected.size (); ++k)
+          targets.row (rejected[k]) = closest.row (static_cast<Eigen::Index> (k));
+        if (static_cast<int> (rejected.size ()) > n / 2)
           ++heavy_rejection_frames;
       }
       Vertices deformed;
       match_arap.deform (targets, deformed, guess);
+      // The rounds move the surface little: each projection starts from the last one's vertices.
+      std::vector<int> hints (static_cast<std::size_t> (n), -1);
       for (int round = 0; round < refinement_rounds_; ++round)
       {
-        projection.project (deformed, closest);
+        projection.projectFrom (deformed, hints, closest);
         Vertices refined;
         refine.deform (closest, refined, deformed);
         deformed = std::move (refined);

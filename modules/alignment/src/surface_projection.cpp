@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace pcl {
 namespace kinematics {
@@ -92,34 +93,78 @@ closestPointOnTriangle (const Eigen::Vector3d& p, const Eigen::Vector3d& a, cons
   return a + v * ab + w * ac;
 }
 
+Eigen::Vector3d
+SurfaceProjection::closestAround (int u, const Eigen::Vector3d& p, double& squared_distance) const
+{
+  const Faces& faces = mesh_.faces ();
+  Eigen::Vector3d best = mesh_.vertex (u);
+  squared_distance = (best - p).squaredNorm ();
+  for (int k = face_offsets_[u]; k < face_offsets_[u + 1]; ++k)
+  {
+    const int f = incident_faces_[k];
+    const Eigen::Vector3d q =
+        closestPointOnTriangle (p, mesh_.vertex (faces (f, 0)), mesh_.vertex (faces (f, 1)), mesh_.vertex (faces (f, 2)));
+    const double d = (q - p).squaredNorm ();
+    if (d < squared_distance)
+    {
+      squared_distance = d;
+      best = q;
+    }
+  }
+  return best;
+}
+
 void
 SurfaceProjection::project (const Vertices& points, Vertices& closest, Eigen::VectorXd* distances) const
 {
+  std::vector<int> hints (static_cast<std::size_t> (points.rows ()), -1);
+  projectFrom (points, hints, closest, distances);
+}
+
+void
+SurfaceProjection::projectFrom (const Vertices& points, std::vector<int>& hints, Vertices& closest,
+                                Eigen::VectorXd* distances) const
+{
   if (!tree_)
     throw KinematicsException ("SurfaceProjection: no mesh was set");
+  if (hints.size () != static_cast<std::size_t> (points.rows ()))
+    throw KinematicsException ("SurfaceProjection: " + std::to_string (hints.size ()) + " hints for " +
+                               std::to_string (points.rows ()) + " points");
   closest.resize (points.rows (), 3);
   if (distances)
     distances->resize (points.rows ());
-  const Faces& faces = mesh_.faces ();
+  const MeshTopology& topology = mesh_.topology ();
+  const std::vector<int>& offsets = topology.neighborOffsets ();
+  const std::vector<int>& neighbors = topology.neighbors ();
+  const int n = mesh_.vertexCount ();
   for (Eigen::Index i = 0; i < points.rows (); ++i)
   {
     const Eigen::Vector3d p = points.row (i).transpose ();
-    const int u = tree_->nearest (points.row (i).data ());
-    Eigen::Vector3d best = mesh_.vertex (u);
-    double best_distance = (best - p).squaredNorm ();
-    for (int k = face_offsets_[u]; k < face_offsets_[u + 1]; ++k)
+    int u = hints[i];
+    if (u < 0 || u >= n)
+      u = tree_->nearest (points.row (i).data ());
+    else
     {
-      const int f = incident_faces_[k];
-      const Eigen::Vector3d q =
-          closestPointOnTriangle (p, mesh_.vertex (faces (f, 0)), mesh_.vertex (faces (f, 1)), mesh_.vertex (faces (f, 2)));
-      const double d = (q - p).squaredNorm ();
-      if (d < best_distance)
+      // Greedy descent over the vertex graph towards p.
+      double d = (mesh_.vertex (u) - p).squaredNorm ();
+      for (bool moved = true; moved;)
       {
-        best_distance = d;
-        best = q;
+        moved = false;
+        for (int k = offsets[u]; k < offsets[u + 1]; ++k)
+        {
+          const double dk = (mesh_.vertex (neighbors[k]) - p).squaredNorm ();
+          if (dk < d)
+          {
+            d = dk;
+            u = neighbors[k];
+            moved = true;
+          }
+        }
       }
     }
-    closest.row (i) = best.transpose ();
+    hints[i] = u;
+    double best_distance = 0.0;
+    closest.row (i) = closestAround (u, p, best_distance).transpose ();
     if (distances)
       (*distances)[i] = std::sqrt (best_distance);
   }

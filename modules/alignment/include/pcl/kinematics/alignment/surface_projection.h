@@ -46,12 +46,27 @@ public:
   void
   project (const Vertices& points, Vertices& closest, Eigen::VectorXd* distances = nullptr) const;
 
+  /** \brief As project(), starting each search from a hint instead of the k-d tree: from
+    * hints[i] the search walks to ever nearer neighbouring vertices until none is nearer, then
+    * takes the closest point on the triangles around that vertex. Much faster when the
+    * points moved little since the hints were found (the rounds of an iterative fit); a hint
+    * of -1 (or out of range) uses the tree. \a hints is updated to the vertices reached.
+    * \throws KinematicsException when no mesh was set or the sizes differ.
+    */
+  void
+  projectFrom (const Vertices& points, std::vector<int>& hints, Vertices& closest,
+               Eigen::VectorXd* distances = nullptr) const;
+
   /** \brief Mean distance from \a points to the surface. */
   double
   meanDistance (const Vertices& points) const;
 
 private:
   struct Tree;
+
+  /** The closest point on the triangles around vertex \a u and its squared distance. */
+  Eigen::Vector3d
+  closestAround (int u, const Eigen::Vector3d& p, double& squared_distance) const;
 
   TriangleMesh mesh_;
   std::vector<int> face_offsets_;
