@@ -406,6 +406,55 @@ sceneBounds (const std::vector<MeshItem>& meshes, const std::vector<SkeletonItem
   return {lo, hi};
 }
 
+/** Every point the picture must show: the mesh vertices and the joints. */
+std::vector<Eigen::Vector3d>
+scenePoints (const std::vector<MeshItem>& meshes, const std::vector<SkeletonItem>& skeletons)
+{
+  std::vector<Eigen::Vector3d> points;
+  for (const auto& item : meshes)
+    for (int v = 0; v < item.mesh.vertexCount (); ++v)
+      points.push_back (item.mesh.vertex (v));
+  for (const auto& item : skeletons)
+    points.insert (points.end (), item.joints.begin (), item.joints.end ());
+  return points;
+}
+
+/** Looks along \a direction at the centre of the bounding box [lo, hi] from the nearest
+  * distance at which every one of \a points projects inside the picture, with a 5% margin.
+  * A point at offsets (x, y) across and z along the view from the centre is inside when
+  * |y| <= (d + z) tan(angle / 2) and |x| <= (d + z) tan(angle / 2) aspect. VTK's ResetCamera
+  * fits the bounding sphere instead, which leaves a tall or flat body small.
+  */
+void
+placeCamera (vtkCamera& camera, const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& lo,
+             const Eigen::Vector3d& hi, const Eigen::Vector3d& direction, const Eigen::Vector3d& up_hint,
+             double aspect, double zoom)
+{
+  const Eigen::Vector3d right = direction.cross (up_hint).normalized ();
+  const Eigen::Vector3d up = right.cross (direction);
+  const Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const double view_angle = 30.0;  // degrees, vertical (VTK's default)
+  const double pi = 3.14159265358979323846;
+  const double tan_half = std::tan (0.5 * view_angle * pi / 180.0) * zoom / 1.05;
+  const double scale = std::max ((hi - lo).norm (), 1e-9);
+  double distance = 0.0;
+  for (const Eigen::Vector3d& p : points)
+  {
+    const Eigen::Vector3d offset = p - centre;
+    const double z = offset.dot (direction);
+    // Never closer than just in front of the nearest point.
+    distance = std::max ({distance, 1e-3 * scale - z,
+                          std::abs (offset.dot (up)) / tan_half - z,
+                          std::abs (offset.dot (right)) / (tan_half * aspect) - z});
+  }
+  distance = std::max (distance, 1e-3 * scale);
+  const Eigen::Vector3d eye = centre - distance * direction;
+  camera.SetViewAngle (view_angle);
+  camera.SetFocalPoint (centre.x (), centre.y (), centre.z ());
+  camera.SetPosition (eye.x (), eye.y (), eye.z ());
+  camera.SetViewUp (up.x (), up.y (), up.z ());
+}
+
 void
 checkSize (int width, int height)
 {
@@ -675,16 +724,9 @@ SceneRenderer::renderToPng (const std::string& path, int width, int height) cons
     for (const vtkSmartPointer<vtkActor>& actor : skeletonActors (item, diagonal))
       renderer->AddActor (actor);
 
-  // Look along the chosen direction at the centre, then let VTK fit the bounds in view.
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);
-  const Eigen::Vector3d eye = centre - std::max (diagonal, 1e-9) * view_direction_;
-  vtkCamera* camera = renderer->GetActiveCamera ();
-  camera->SetFocalPoint (centre.x (), centre.y (), centre.z ());
-  camera->SetPosition (eye.x (), eye.y (), eye.z ());
-  camera->SetViewUp (view_up_.x (), view_up_.y (), view_up_.z ());
-  camera->OrthogonalizeViewUp ();
-  renderer->ResetCamera ();
-  camera->Zoom (zoom_);
+  placeCamera (*renderer->GetActiveCamera (), scenePoints (scene_->meshes, scene_->skeletons), lo, hi,
+               view_direction_, view_up_,
+               static_cast<double> (width) / height, zoom_);
   renderer->ResetCameraClippingRange ();
 
   window->Render ();

@@ -132,8 +132,9 @@ public:
   skeletonCount () const;
 
   /** \brief Sets the direction the camera looks along and the up direction on screen; the
-    * camera is framed automatically at render time so that the bounds of everything added fit
-    * the picture. Defaults: view (0, 0, -1), up (0, 1, 0).
+    * camera is framed automatically at render time: it looks at the centre of the bounding box
+    * of everything added, from just far enough that every mesh vertex and joint centre is in
+    * the picture with a 5% margin. Defaults: view (0, 0, -1), up (0, 1, 0).
     * \throws KinematicsException when a vector is zero or not finite, or both are parallel.
     */
   void
