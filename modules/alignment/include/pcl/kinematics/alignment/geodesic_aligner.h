@@ -39,7 +39,17 @@ namespace kinematics {
   *   leaves); a rejected vertex is pulled to the closest point of the target surface instead
   *   (every vertex keeps a constraint, so the factorisation is computed once per interval);
   * - getRefinementRounds () ICP-like rounds follow: the targets become the closest points of
-  *   the target surface to the current result, and ARAP runs again from it.
+  *   the target surface to the current result (SurfaceProjection::projectFrom, warm-started
+  *   from the previous round), and ARAP runs again from it;
+  * - lambda is small (0.03): the reference's rigidity averages the scatter of the matches.
+  *
+  * Measured (tests/alignment, 16-frame windows of 60-frame generated motions, seeds not used
+  * for tuning): correspondence error after re-triangulation, mean 0.3-0.5% and median
+  * 0.25-0.3% of the bounding-box diagonal (human, quadruped); distance of the deformed
+  * reference to the target surface 0.07-0.18% at noise 0, about 0.4% at noise 0.005. Errors
+  * grow with the pose difference from the reference: over 30 frames of such a motion the
+  * human's median correspondence error is about 0.5-0.6%. Bodies with only two leaves (the
+  * snake) leave the rotation about the body's axis undetermined (mean error about 1%).
   *
   * An interval whose frames already share the reference's connectivity is passed through
   * unchanged (AlignedInterval::deformed false, residuals 0). Problems that still allow a

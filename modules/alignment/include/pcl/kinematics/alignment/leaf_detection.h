@@ -43,6 +43,11 @@ struct LeafCandidate
   * ripples that noise adds on top of mu; the radius removes a second maximum on the same
   * extremity (a wide tip with two bumps).
   *
+  * With the defaults, the generated bodies (tests/alignment) give one leaf per tip of their
+  * ground-truth skeleton in every frame tested: human 5 (head, hands, feet), quadruped 6 (feet,
+  * head, tail), octopus 9 (the 8 arm tips and the top of the mantle, which is a tip of its
+  * skeleton too), snake 2; the real crane capture gives 5.
+  *
   * \code
   * pcl::kinematics::LeafDetector detector;
   * std::vector<pcl::kinematics::LeafCandidate> leaves;
