@@ -1,5 +1,7 @@
 // kinematic_estimate: a mesh sequence in, its kinematic structure out (Steps I-III of
-// Mukasa et al. 2014). Stages implemented so far: load, topology (Step I), alignment (Step II).
+// Mukasa et al. 2014). Stages implemented so far: load, topology (Step I), alignment (Step II),
+// cones (Step III.i).
+#include "cone_stage.h"
 #include "run_report.h"
 
 #include <app_main.h>
@@ -32,7 +34,7 @@ struct Options
 {
   std::string input;
   std::string output;
-  std::string stop_after = "alignment";
+  std::string stop_after = "cones";
   int threads = 0;
   bool quiet = false;
   // Step I
@@ -51,6 +53,8 @@ struct Options
   int arap_iterations = GeodesicAligner ().getArapIterations ();
   double constraint_weight = GeodesicAligner ().getConstraintWeight ();
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
+  // Step III.i
+  apps::ConeStageOptions cones;
 };
 
 const std::map<std::string, MuMethod> kMuMethods = {{"sampled", MuMethod::Sampled}, {"exact", MuMethod::Exact}};
@@ -163,7 +167,7 @@ point (const Eigen::Vector3d& p)
 
 /** Step II: the aligned meshes as DIR/aligned/frame_NNNN.ply (one per input frame) and the
   * "alignment" section of the report. */
-void
+std::vector<AlignedInterval>
 runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval>& intervals,
               std::vector<Eigen::VectorXd> mu, const Options& options, apps::ProgressBar& bar,
               apps::RunReport& report)
@@ -237,6 +241,7 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
                    std::to_string (result.interval.end) + "]: " + warning);
   }
   json["alignment"] = section;
+  return aligned;
 }
 
 int
@@ -251,7 +256,11 @@ run (const Options& options)
   std::vector<Eigen::VectorXd> mu;
   const std::vector<Interval> intervals = runTopology (sequence, options, bar, report, mu);
   if (options.stop_after != "topology")
-    runAlignment (sequence, intervals, std::move (mu), options, bar, report);
+  {
+    const std::vector<AlignedInterval> aligned = runAlignment (sequence, intervals, std::move (mu), options, bar, report);
+    if (options.stop_after == "cones")
+      apps::runConeStage (aligned, options.cones, options.output, bar.callback (), report);
+  }
   bar.finish ();
 
   std::filesystem::create_directories (options.output);
@@ -277,7 +286,7 @@ main (int argc, char** argv)
                   "a built-in synthetic human (40 frames, seed 1, a hand touching the body)");
   app.add_option ("-o,--output", options.output, "Folder for report.json and the results")->required ();
   app.add_option ("--stop-after", options.stop_after, "Last stage to run")
-      ->check (CLI::IsMember ({"topology", "alignment"}))
+      ->check (CLI::IsMember ({"topology", "alignment", "cones"}))
       ->capture_default_str ();
   app.add_option ("--threads", options.threads, "Worker threads (0: all cores)")
       ->check (CLI::NonNegativeNumber)
@@ -342,5 +351,29 @@ main (int argc, char** argv)
       ->check (CLI::Range (0, 1000))
       ->capture_default_str ()
       ->group (step2);
+  auto* step3 = "Step III (kinematics)";
+  app.add_option ("--theta-r", options.cones.theta_r,
+                  "Merge threshold theta_r of eq. (12), or 'auto' (the value that maximises the clustered "
+                  "sub-surfaces)")
+      ->check (CLI::Validator (
+          [] (std::string& text) {
+            try
+            {
+              apps::parseMergeThreshold (text);
+              return std::string ();
+            }
+            catch (const KinematicsException& e)
+            {
+              return std::string (e.what ());
+            }
+          },
+          "NUMBER|auto"))
+      ->capture_default_str ()
+      ->group (step3);
+  app.add_option ("--annulus-width", options.cones.annulus_width,
+                  "Annulus width as a fraction of the largest leaf distance")
+      ->check (CLI::Range (1e-4, 1.0))
+      ->capture_default_str ()
+      ->group (step3);
   return apps::runApp (app, argc, argv, [&] { return run (options); });
 }

@@ -87,6 +87,29 @@ TEST_F (KinematicEstimate, WritesAReportWhoseIntervalsCoverTheSequence)
   EXPECT_TRUE (report["timings"].contains ("topology"));
 }
 
+TEST_F (KinematicEstimate, ConesStageWritesLabelledReferenceMeshesAndTheConeList)
+{
+  const fs::path frames = makeFrames ();
+  const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " --stop-after cones");
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((dir_ / "out" / "report.json").string ()));
+  EXPECT_DOUBLE_EQ (report["theta_r"].get<double> (), 1.2);
+  ASSERT_EQ (report["cones"].size (), report["intervals"].size ());
+  const auto& first = report["cones"][0];
+  ASSERT_FALSE (first["cones"].empty ());  // a snake has two tips
+  for (const auto& cone : first["cones"])
+  {
+    EXPECT_GT (cone["annulus_count"].get<int> (), 0);
+    ASSERT_FALSE (cone["areas"].empty ());
+    for (const auto& area : cone["areas"])
+      EXPECT_TRUE (area["kind"] == "rigid" || area["kind"] == "non_rigid");
+  }
+  io::MeshAttributes attributes;
+  const TriangleMesh labelled = io::loadMesh ((dir_ / "out" / "labels" / "interval_00.ply").string (), &attributes);
+  ASSERT_EQ (static_cast<int> (attributes.labels.size ()), labelled.vertexCount ());
+  EXPECT_TRUE (std::any_of (attributes.labels.begin (), attributes.labels.end (), [] (int l) { return l >= 0; }));
+}
+
 TEST_F (KinematicEstimate, AMissingInputIsOneLineAndExitCodeTwoAndNoReport)
 {
   const auto run = estimate ("--input " + (dir_ / "nowhere").string () + " --output " + (dir_ / "out").string ());
@@ -128,7 +151,7 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
 {
   const fs::path frames = makeFrames ();
   for (const char* options : {"--mu sometimes", "--bins 1", "--threads -3", "--stop-after everything",
-                              "--no-such-option"})
+                              "--theta-r -1", "--theta-r often", "--no-such-option"})
   {
     const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " " + options);
     EXPECT_EQ (run.exit_code, 2) << options;
