@@ -9,4 +9,5 @@ add_executable(consumer main.cpp)
 # Every module, so that the package is checked to carry each one's dependencies.
 target_link_libraries(consumer PRIVATE
   pcl_kinematics::io pcl_kinematics::topology pcl_kinematics::alignment
-  pcl_kinematics::kinematics pcl_kinematics::synthetic pcl_kinematics::evaluation)
+  pcl_kinematics::kinematics pcl_kinematics::synthetic pcl_kinematics::evaluation
+  pcl_kinematics::visualization)
