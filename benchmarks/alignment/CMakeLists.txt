@@ -1,6 +1,6 @@
 pcl_kinematics_add_benchmark(alignment
   SOURCES bench_alignment.cpp
-  LIBS pcl_kinematics::alignment pcl_kinematics::synthetic)
+  LIBS pcl_kinematics::alignment pcl_kinematics::synthetic pcl_kinematics::io)
 
 # Optional comparison of the global-step solver with CHOLMOD (SuiteSparse, a Ceres dependency
 # on Debian). Benchmark only: the library uses Eigen's own SimplicialLDLT.
@@ -21,6 +21,6 @@ if(CGAL_FOUND)
   if(TARGET CGAL::Eigen3_support)
     pcl_kinematics_add_benchmark(alignment_cgal
       SOURCES bench_alignment_cgal.cpp
-      LIBS pcl_kinematics::alignment pcl_kinematics::synthetic CGAL::CGAL CGAL::Eigen3_support)
+      LIBS pcl_kinematics::alignment pcl_kinematics::synthetic pcl_kinematics::io CGAL::CGAL CGAL::Eigen3_support)
   endif()
 endif()

@@ -8,6 +8,7 @@
 //
 // The crane cases run when ../shared/data/crane is present (PCL_KINEMATICS_DATA_DIR).
 
+#include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/alignment/arap_deformation.h>
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
@@ -47,49 +48,13 @@ dataDir ()
   return from_env ? from_env : PCL_KINEMATICS_DATA_DIR;
 }
 
-/** A minimal OBJ reader (v and f lines, polygons fanned), so that this benchmark does not
-  * wait for the io module.
-  */
+/** A crane frame, or null where the shared data is absent. */
 TriangleMesh::ConstPtr
 readObj (const std::filesystem::path& file)
 {
-  std::ifstream in (file);
-  if (!in)
+  if (!std::filesystem::exists (file))
     return nullptr;
-  std::vector<Eigen::RowVector3d> points;
-  std::vector<Eigen::RowVector3i> triangles;
-  std::string line;
-  while (std::getline (in, line))
-  {
-    std::istringstream tokens (line);
-    std::string tag;
-    tokens >> tag;
-    if (tag == "v")
-    {
-      Eigen::RowVector3d p;
-      tokens >> p[0] >> p[1] >> p[2];
-      points.push_back (p);
-    }
-    else if (tag == "f")
-    {
-      std::vector<int> corners;
-      std::string corner;
-      while (tokens >> corner)
-      {
-        const int index = std::stoi (corner.substr (0, corner.find ('/')));
-        corners.push_back (index > 0 ? index - 1 : static_cast<int> (points.size ()) + index);
-      }
-      for (std::size_t k = 2; k < corners.size (); ++k)
-        triangles.emplace_back (corners[0], corners[k - 1], corners[k]);
-    }
-  }
-  Vertices v (static_cast<Eigen::Index> (points.size ()), 3);
-  for (std::size_t i = 0; i < points.size (); ++i)
-    v.row (static_cast<Eigen::Index> (i)) = points[i];
-  Faces f (static_cast<Eigen::Index> (triangles.size ()), 3);
-  for (std::size_t i = 0; i < triangles.size (); ++i)
-    f.row (static_cast<Eigen::Index> (i)) = triangles[i];
-  return std::make_shared<TriangleMesh> (std::move (v), std::move (f));
+  return std::make_shared<TriangleMesh> (io::loadMesh (file.string ()));
 }
 
 TriangleMesh::ConstPtr

@@ -10,6 +10,7 @@
 // constraints); ArapDeformation gets them as soft constraints with lambda = 1e6, which is
 // hard for all practical purposes. The counters compare the two results.
 
+#include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/alignment/arap_deformation.h>
 #include <pcl/kinematics/synthetic/primitives.h>
 
@@ -40,44 +41,13 @@ using CgalDeformation
     = CGAL::Surface_mesh_deformation<CgalMesh, CGAL::Default, CGAL::Default, CGAL::ORIGINAL_ARAP>;
 constexpr int kIterations = 10;
 
-/** A minimal OBJ reader (v and f lines), as in bench_alignment. */
+/** A crane frame, or null where the shared data is absent. */
 TriangleMesh::ConstPtr
 readObj (const std::filesystem::path& file)
 {
-  std::ifstream in (file);
-  if (!in)
+  if (!std::filesystem::exists (file))
     return nullptr;
-  std::vector<Eigen::RowVector3d> points;
-  std::vector<Eigen::RowVector3i> triangles;
-  std::string line;
-  while (std::getline (in, line))
-  {
-    std::istringstream tokens (line);
-    std::string tag;
-    tokens >> tag;
-    if (tag == "v")
-    {
-      Eigen::RowVector3d p;
-      tokens >> p[0] >> p[1] >> p[2];
-      points.push_back (p);
-    }
-    else if (tag == "f")
-    {
-      std::vector<int> corners;
-      std::string corner;
-      while (tokens >> corner)
-        corners.push_back (std::stoi (corner.substr (0, corner.find ('/'))) - 1);
-      for (std::size_t k = 2; k < corners.size (); ++k)
-        triangles.emplace_back (corners[0], corners[k - 1], corners[k]);
-    }
-  }
-  Vertices v (static_cast<Eigen::Index> (points.size ()), 3);
-  for (std::size_t i = 0; i < points.size (); ++i)
-    v.row (static_cast<Eigen::Index> (i)) = points[i];
-  Faces f (static_cast<Eigen::Index> (triangles.size ()), 3);
-  for (std::size_t i = 0; i < triangles.size (); ++i)
-    f.row (static_cast<Eigen::Index> (i)) = triangles[i];
-  return std::make_shared<TriangleMesh> (std::move (v), std::move (f));
+  return std::make_shared<TriangleMesh> (io::loadMesh (file.string ()));
 }
 
 struct Scenario
