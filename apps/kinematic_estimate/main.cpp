@@ -187,13 +187,9 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   std::vector<AlignedInterval> aligned;
   aligner.align (aligned);
 
-  // One PLY per input frame; earlier runs' frames beyond this sequence are removed.
+  // One PLY per input frame (earlier runs' results were removed by prepareOutput ()).
   const std::filesystem::path folder = std::filesystem::path (options.output) / "aligned";
   std::filesystem::create_directories (folder);
-  const std::regex frame_name ("frame_[0-9]+\\.ply");
-  for (const auto& entry : std::filesystem::directory_iterator (folder))
-    if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), frame_name))
-      std::filesystem::remove (entry.path ());
   for (const AlignedInterval& result : aligned)
     for (int f = result.interval.begin; f <= result.interval.end; ++f)
     {
@@ -244,9 +240,30 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   return aligned;
 }
 
+/** Checks the output folder before any work, and removes an earlier run's results from it so
+  * that a run that fails leaves no stale report beside new frames. */
+void
+prepareOutput (const std::string& output)
+{
+  namespace fs = std::filesystem;
+  if (fs::exists (output) && !fs::is_directory (output))
+    throw KinematicsException ("--output '" + output + "' is a file, not a folder");
+  fs::create_directories (output);
+  std::vector<fs::path> earlier{fs::path (output) / "report.json"};
+  const std::regex result_name ("(frame_[0-9]+|interval_[0-9]+)\\.ply");
+  for (const char* folder : {"aligned", "labels"})
+    if (fs::is_directory (fs::path (output) / folder))
+      for (const auto& entry : fs::directory_iterator (fs::path (output) / folder))
+        if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), result_name))
+          earlier.push_back (entry.path ());
+  for (const fs::path& path : earlier)
+    fs::remove (path);
+}
+
 int
 run (const Options& options)
 {
+  prepareOutput (options.output);
   apps::ProgressBar bar (!options.quiet);
   apps::RunReport report;
   report.json ()["parameters"]["threads"] = options.threads;
@@ -263,7 +280,6 @@ run (const Options& options)
   }
   bar.finish ();
 
-  std::filesystem::create_directories (options.output);
   const std::string report_path = (std::filesystem::path (options.output) / "report.json").string ();
   report.write (report_path);
   if (!options.quiet)
@@ -302,7 +318,7 @@ main (int argc, char** argv)
       ->capture_default_str ()
       ->group (step1);
   app.add_option ("--mu-samples", options.mu_samples, "Base vertices of the sampled mu")
-      ->check (CLI::Range (1, 1000000))
+      ->check (CLI::Range (1, 4096))
       ->capture_default_str ()
       ->group (step1);
   app.add_option ("--geodesic", options.geodesic, "Geodesic distances: dijkstra or fmm (fast marching)")
@@ -372,7 +388,7 @@ main (int argc, char** argv)
       ->group (step3);
   app.add_option ("--annulus-width", options.cones.annulus_width,
                   "Annulus width as a fraction of the largest leaf distance")
-      ->check (CLI::Range (1e-4, 1.0))
+      ->check (CLI::Range (0.005, 0.5))
       ->capture_default_str ()
       ->group (step3);
   return apps::runApp (app, argc, argv, [&] { return run (options); });

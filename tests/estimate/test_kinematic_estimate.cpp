@@ -110,6 +110,24 @@ TEST_F (KinematicEstimate, ConesStageWritesLabelledReferenceMeshesAndTheConeList
   EXPECT_TRUE (std::any_of (attributes.labels.begin (), attributes.labels.end (), [] (int l) { return l >= 0; }));
 }
 
+TEST_F (KinematicEstimate, ARunRemovesTheResultsOfAnEarlierRun)
+{
+  const fs::path frames = makeFrames ();
+  const fs::path out = dir_ / "out";
+  ASSERT_EQ (estimate ("--input " + frames.string () + " --output " + out.string ()).exit_code, 0);
+  ASSERT_TRUE (fs::exists (out / "aligned" / "frame_0000.ply"));
+  ASSERT_TRUE (fs::exists (out / "labels" / "interval_00.ply"));
+  const auto run = estimate ("--input " + frames.string () + " --output " + out.string () + " --stop-after topology");
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  EXPECT_TRUE (fs::exists (out / "report.json"));
+  EXPECT_FALSE (fs::exists (out / "aligned" / "frame_0000.ply"));
+  EXPECT_FALSE (fs::exists (out / "labels" / "interval_00.ply"));
+  // A file where the output folder should be is refused before any work.
+  const auto into_file = estimate ("--input " + frames.string () + " --output " + (out / "report.json").string ());
+  EXPECT_EQ (into_file.exit_code, 2);
+  EXPECT_THAT (into_file.err, HasSubstr ("not a folder"));
+}
+
 TEST_F (KinematicEstimate, AMissingInputIsOneLineAndExitCodeTwoAndNoReport)
 {
   const auto run = estimate ("--input " + (dir_ / "nowhere").string () + " --output " + (dir_ / "out").string ());

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 using namespace pcl::kinematics;
 
@@ -95,6 +96,21 @@ TEST (TopologySegmenter, CutsWhereTheGenusChangesAndChangesBack)
     EXPECT_EQ (intervals[2], (Interval{23, 35}));
     EXPECT_EQ (segmenter.getCutFrames (), (std::vector<int>{14, 23}));
   }
+}
+
+TEST (TopologySegmenter, AThrowingProgressCallbackCancelsAndReachesTheCaller)
+{
+  // The callback runs on the worker threads: its exception must come back to the caller, not
+  // end the program.
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequenceWithTorusSpan (12, -1, -1));
+  segmenter.setThreads (2);
+  segmenter.setProgressCallback ([] (const Progress& p) {
+    if (p.done == 3)
+      throw std::runtime_error ("cancelled");
+  });
+  std::vector<Interval> intervals;
+  EXPECT_THROW (segmenter.segment (intervals), std::runtime_error);
 }
 
 TEST (TopologySegmenter, ASingleFrameIsOneInterval)

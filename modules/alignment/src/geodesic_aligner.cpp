@@ -1,5 +1,6 @@
 #include <pcl/kinematics/alignment/arap_deformation.h>
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
+#include <pcl/kinematics/common/parallel.h>
 #include <pcl/kinematics/alignment/surface_projection.h>
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
@@ -116,44 +117,6 @@ surfacePieces (const TriangleMesh& mesh)
 {
   const std::vector<int>& sizes = mesh.topology ().componentSizes ();
   return static_cast<int> (std::count_if (sizes.begin (), sizes.end (), [] (int s) { return s > 1; }));
-}
-
-/** Runs work (i) for i in [0, count) on up to \a threads threads (0: all hardware threads),
-  * rethrowing the first exception. */
-template <typename Work>
-void
-parallelFor (int count, int threads, const Work& work)
-{
-  if (threads == 0)
-    threads = static_cast<int> (std::max (1u, std::thread::hardware_concurrency ()));
-  threads = std::max (1, std::min (threads, count));
-  std::atomic<int> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto worker = [&] {
-    for (int i = next++; i < count; i = next++)
-    {
-      try
-      {
-        work (i);
-      }
-      catch (...)
-      {
-        const std::lock_guard<std::mutex> lock (failure_mutex);
-        if (!failure)
-          failure = std::current_exception ();
-        next = count;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k)
-    pool.emplace_back (worker);
-  worker ();
-  for (std::thread& thread : pool)
-    thread.join ();
-  if (failure)
-    std::rethrow_exception (failure);
 }
 
 std::string

@@ -1,22 +1,14 @@
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/parallel.h>
 #include <pcl/kinematics/geodesic/farthest_point_sampling.h>
 #include <pcl/kinematics/geodesic/mu_function.h>
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 namespace pcl {
 namespace kinematics {
 namespace {
-
-int
-resolveThreads (int requested)
-{
-  if (requested > 0)
-    return requested;
-  return std::max (1u, std::thread::hardware_concurrency ());
-}
 
 }  // namespace
 
@@ -49,11 +41,12 @@ MuFunction::computeExact (Eigen::VectorXd& mu) const
   const Eigen::VectorXd weights = vertexWeights ();
   const std::vector<int>& component_of = mesh_.topology ().componentOf ();
   mu.resize (n);
-  const int thread_count = std::min (resolveThreads (threads_), n);
-  auto work = [&] (int first) {
+  // Sources are dealt out round-robin, one slice per thread, each slice with its own solver.
+  const int blocks = std::min (resolveThreadCount (threads_), n);
+  parallelFor (blocks, blocks, [&] (int block) {
     GeodesicDistance geodesic (mesh_, geodesic_method_);
     Eigen::VectorXd distances;
-    for (int v = first; v < n; v += thread_count)
+    for (int v = block; v < n; v += blocks)
     {
       geodesic.compute (v, distances);
       double sum = 0.0;
@@ -62,13 +55,7 @@ MuFunction::computeExact (Eigen::VectorXd& mu) const
           sum += weights[u] * distances[u];
       mu[v] = sum;
     }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < thread_count; ++t)
-    threads.emplace_back (work, t);
-  work (0);
-  for (auto& thread : threads)
-    thread.join ();
+  });
 }
 
 void
@@ -135,6 +122,8 @@ muHistogram (const Eigen::VectorXd& normalized_mu, const Eigen::VectorXd& weight
   // Linear binning: a value splits its weight between the two nearest bin centres, so that a
   // value moving a little moves the histogram a little (hard bins jump), which keeps the
   // frame-to-frame correlation of Eq. (2) from flickering on noise.
+  if (!normalized_mu.allFinite ())
+    throw KinematicsException ("mu histogram of values that are not all finite");
   Eigen::VectorXd histogram = Eigen::VectorXd::Zero (bins);
   for (Eigen::Index v = 0; v < normalized_mu.size (); ++v)
   {

@@ -24,7 +24,10 @@ castError (const Vertices& from, const Vertices& to, const std::vector<int>& ann
 double
 mergeError (double cast_error, double self_error, double floor)
 {
-  // Eq. (11): merge-error = cast / self, both raised by the noise floor.
+  // Eq. (11): merge-error = cast / self, both raised by the noise floor. With no floor and
+  // nothing to measure (an empty annulus) there is no evidence either way: 1, a perfect merge.
+  if (cast_error + floor <= 0.0 && self_error + floor <= 0.0)
+    return 1.0;
   return (cast_error + floor) / (self_error + floor);
 }
 

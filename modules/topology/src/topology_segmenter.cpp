@@ -1,13 +1,11 @@
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/parallel.h>
 #include <pcl/kinematics/topology/histogram_correlation.h>
 #include <pcl/kinematics/topology/topology_segmenter.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdlib>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 namespace pcl {
 namespace kinematics {
@@ -70,50 +68,30 @@ TopologySegmenter::computeFrameHistograms ()
 
   // Sampled mu is cheap per frame: spread frames over the threads. Exact mu is expensive per
   // frame: spread each frame's sources over the threads instead.
-  const int hardware = std::max (1u, std::thread::hardware_concurrency ());
-  const int threads = threads_ > 0 ? threads_ : hardware;
+  const int threads = resolveThreadCount (threads_);
   const bool per_frame = mu_function_.getMethod () == MuMethod::Sampled;
-  const int workers = per_frame ? std::min (threads, frame_count) : 1;
-
-  std::atomic<int> next_frame{0};
   std::mutex progress_mutex;
   int frames_done = 0;
-  std::exception_ptr failure;
-  auto work = [&] () {
+  parallelFor (frame_count, per_frame ? threads : 1, [&] (int f) {
     MuFunction mu_function = mu_function_;
     mu_function.setThreads (per_frame ? 1 : threads);
-    for (int f = next_frame++; f < frame_count; f = next_frame++)
+    const TriangleMesh& mesh = (*sequence_)[f];
+    try
     {
-      try
-      {
-        const TriangleMesh& mesh = (*sequence_)[f];
-        mu_function.setInputMesh (mesh);
-        mu_function.compute (mu_[f]);
-        const Eigen::VectorXd weights = mu_function.getWeighting () == MuWeighting::Area
-                                            ? mesh.vertexAreas ()
-                                            : Eigen::VectorXd::Ones (mesh.vertexCount ());
-        histograms_[f] = muHistogram (normalizeMu (mesh, mu_[f]), weights, bins_);
-      }
-      catch (const KinematicsException& e)
-      {
-        std::lock_guard<std::mutex> lock (progress_mutex);
-        if (!failure)
-          failure = std::make_exception_ptr (e.withContext (sequence_->source (f), f));
-        next_frame = frame_count;
-        return;
-      }
-      std::lock_guard<std::mutex> lock (progress_mutex);
-      reportProgress (progress_, "topology", ++frames_done, frame_count);
+      mu_function.setInputMesh (mesh);
+      mu_function.compute (mu_[f]);
+      const Eigen::VectorXd weights = mu_function.getWeighting () == MuWeighting::Area
+                                          ? mesh.vertexAreas ()
+                                          : Eigen::VectorXd::Ones (mesh.vertexCount ());
+      histograms_[f] = muHistogram (normalizeMu (mesh, mu_[f]), weights, bins_);
     }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < workers; ++t)
-    pool.emplace_back (work);
-  work ();
-  for (auto& thread : pool)
-    thread.join ();
-  if (failure)
-    std::rethrow_exception (failure);
+    catch (const KinematicsException& e)
+    {
+      throw e.withContext (sequence_->source (f), f);
+    }
+    const std::lock_guard<std::mutex> lock (progress_mutex);
+    reportProgress (progress_, "topology", ++frames_done, frame_count);
+  });
 }
 
 std::vector<int>

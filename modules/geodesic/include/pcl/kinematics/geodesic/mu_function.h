@@ -61,7 +61,9 @@ public:
   MuMethod
   getMethod () const { return method_; }
 
-  /** \brief Number of base vertices of the sampled method (default 64). */
+  /** \brief Number of base vertices of the sampled method (default 64). The sampling keeps one
+    * distance field per base: K x N doubles of memory.
+    */
   void
   setSampleCount (int count) { sample_count_ = count; }
 
