@@ -1,6 +1,7 @@
 #include <pcl/kinematics/alignment/arap_deformation.h>
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
 #include <pcl/kinematics/common/parallel.h>
+#include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/alignment/surface_projection.h>
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
@@ -92,16 +93,6 @@ geodesicCoordinates (GeodesicDistance& geodesic, const std::vector<int>& leaves,
 }
 
 namespace {
-
-double
-median (std::vector<double> values)
-{
-  if (values.empty ())
-    return 0.0;
-  const auto middle = values.begin () + static_cast<std::ptrdiff_t> (values.size () / 2);
-  std::nth_element (values.begin (), middle, values.end ());
-  return *middle;
-}
 
 bool
 sameConnectivity (const TriangleMesh& a, const TriangleMesh& b)

@@ -1,4 +1,5 @@
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/kinematics/bone_length_optimizer.h>
 
 #include <ceres/ceres.h>
@@ -69,13 +70,6 @@ struct TurnChangeResidual
     return true;
   }
 };
-
-double
-median (std::vector<double> values)
-{
-  std::nth_element (values.begin (), values.begin () + values.size () / 2, values.end ());
-  return values[values.size () / 2];
-}
 
 }  // namespace
 

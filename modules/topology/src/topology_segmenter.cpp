@@ -1,5 +1,6 @@
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/common/parallel.h>
+#include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/topology/histogram_correlation.h>
 #include <pcl/kinematics/topology/topology_segmenter.h>
 
@@ -13,16 +14,6 @@ namespace {
 
 /** Two spikes closer than this are one topology change seen over two frame pairs. */
 constexpr int kSuppressionRadius = 2;
-
-double
-median (std::vector<double> values)
-{
-  if (values.empty ())
-    return 0.0;
-  const auto middle = values.begin () + values.size () / 2;
-  std::nth_element (values.begin (), middle, values.end ());
-  return *middle;
-}
 
 TopologySignature
 signatureOf (const TriangleMesh& mesh, double minimum_area_share)
