@@ -96,6 +96,10 @@ public:
   void
   setMu (std::vector<Eigen::VectorXd> mu) { mu_ = std::move (mu); }
 
+  /** \brief The mu set with setMu () (empty when it is computed). */
+  const std::vector<Eigen::VectorXd>&
+  getMu () const { return mu_; }
+
   /** \brief The mu evaluation used when no mu was set (default MuFunction's: sampled, 64 bases). */
   void
   setMuFunction (const MuFunction& mu_function) { mu_function_ = mu_function; }
@@ -116,9 +120,17 @@ public:
   void
   setLeafRadius (double fraction) { detector_.setRadius (fraction); }
 
+  /** \brief Leaf neighbourhood radius, fraction of sqrt (area). */
+  double
+  getLeafRadius () const { return detector_.getRadius (); }
+
   /** \brief Smallest leaf prominence in normalised mu (default 0.03, LeafDetector). */
   void
   setLeafProminence (double prominence) { detector_.setMinimumProminence (prominence); }
+
+  /** \brief Smallest leaf prominence in normalised mu. */
+  double
+  getLeafProminence () const { return detector_.getMinimumProminence (); }
 
   /** \brief Fraction of the leaf prominence that a leaf candidate needs to continue a track
     * (default 0.25): a leaf found in the first frame is followed through frames where its

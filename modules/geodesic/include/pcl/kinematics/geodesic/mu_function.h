@@ -53,6 +53,10 @@ public:
   void
   setInputMesh (const TriangleMesh& mesh) { mesh_ = mesh; }
 
+  /** \brief The mesh. */
+  const TriangleMesh&
+  getInputMesh () const { return mesh_; }
+
   /** \brief Exact or sampled evaluation (default Sampled). */
   void
   setMethod (MuMethod method) { method_ = method; }
