@@ -150,16 +150,7 @@ formatObj (const TriangleMesh& mesh)
     }
     out += '\n';
   }
-  for (Eigen::Index f = 0; f < faces.rows (); ++f)
-  {
-    out += 'f';
-    for (int c = 0; c < 3; ++c)
-    {
-      out += ' ';
-      appendInteger (out, faces (f, c) + 1);
-    }
-    out += '\n';
-  }
+  appendTriangleLines (out, faces, 'f', 1);
   return out;
 }
 

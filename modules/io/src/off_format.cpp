@@ -255,16 +255,7 @@ formatOff (const TriangleMesh& mesh)
     }
     out += '\n';
   }
-  for (Eigen::Index f = 0; f < faces.rows (); ++f)
-  {
-    out += '3';
-    for (int c = 0; c < 3; ++c)
-    {
-      out += ' ';
-      appendInteger (out, faces (f, c));
-    }
-    out += '\n';
-  }
+  appendTriangleLines (out, faces, '3', 0);
   return out;
 }
 

@@ -6,6 +6,8 @@
 
 #include <pcl/kinematics/common/exceptions.h>
 
+#include <Eigen/Core>
+
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -112,6 +114,25 @@ appendInteger (std::string& out, long long value)
   char buffer[24];
   const auto result = std::to_chars (buffer, buffer + sizeof (buffer), value);
   out.append (buffer, result.ptr);
+}
+
+/** \brief Appends one text line per triangle: \a prefix, then the three corner indices plus
+  * \a index_base (OBJ: "f", 1; OFF and ASCII PLY: "3", 0).
+  */
+template <typename FaceArray>
+void
+appendTriangleLines (std::string& out, const FaceArray& faces, char prefix, int index_base)
+{
+  for (Eigen::Index f = 0; f < faces.rows (); ++f)
+  {
+    out += prefix;
+    for (int c = 0; c < 3; ++c)
+    {
+      out += ' ';
+      appendInteger (out, faces (f, c) + index_base);
+    }
+    out += '\n';
+  }
 }
 
 /** \brief Throws the exception of a parser: \a where ("line 12") and the reason. */
