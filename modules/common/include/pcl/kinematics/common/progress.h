@@ -20,6 +20,10 @@ struct Progress
 
 /** \brief Receives progress reports. The library never prints; the apps turn these into a
   * progress bar. May be empty, in which case nothing is reported.
+  *
+  * A stage that works on several threads may call it from any of them, but never from two at
+  * once. An exception thrown by the callback cancels the computation and reaches the caller of
+  * the stage's verb (segment, align, estimate, ...).
   */
 using ProgressCallback = std::function<void (const Progress&)>;
 
