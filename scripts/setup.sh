@@ -11,7 +11,7 @@ PACKAGES=(
   build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libpcl-dev libvtk9-dev libflann-dev libceres-dev
   nlohmann-json3-dev libcli11-dev libtbb-dev libassimp-dev
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libx11-dev
   libcgal-dev
   python3
 )
