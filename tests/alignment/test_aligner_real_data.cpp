@@ -2,6 +2,7 @@
 // (fixed connectivity: passed through, and re-triangulated: correspondence error against the
 // capture's own vertex correspondence) and the time-varying TVMC humans (distance from the
 // deformed reference to every frame).
+#include "align_as_one.h"
 #include "retriangulate.h"
 #include "test_data.h"
 
@@ -39,10 +40,7 @@ TEST (GeodesicAlignerRealData, CraneIsPassedThroughWithItsFiveTips)
   PCL_KINEMATICS_REQUIRE_DATA ("crane");
   const MeshSequence::Ptr crane = firstFrames (data_dir, 10);
   ASSERT_TRUE (crane->sharesConnectivity ());
-  GeodesicAligner aligner;
-  aligner.setInputSequence (crane);
-  std::vector<AlignedInterval> aligned;
-  aligner.align (aligned);
+  const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (crane);
   ASSERT_EQ (aligned.size (), 1u);
   EXPECT_FALSE (aligned[0].deformed);
   EXPECT_EQ (aligned[0].residuals, std::vector<double> (10, 0.0));
@@ -63,10 +61,7 @@ TEST (GeodesicAlignerRealData, RetriangulatedCraneCorrespondence)
     frames.push_back (test::retriangulate ((*crane)[f], rng));
     input->addFrame (frames.back ().mesh);
   }
-  GeodesicAligner aligner;
-  aligner.setInputSequence (input);
-  std::vector<AlignedInterval> aligned;
-  aligner.align (aligned);
+  const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (input);
   ASSERT_EQ (aligned.size (), 1u);
   const AlignedInterval& result = aligned[0];
   EXPECT_TRUE (result.deformed);
@@ -97,10 +92,7 @@ TEST_P (TvmcAlignment, DeformedReferenceLiesOnEveryFrame)
   PCL_KINEMATICS_REQUIRE_DATA ("tvmc/" + GetParam ());
   auto input = std::make_shared<MeshSequence> (io::loadMeshSequence (data_dir.string ()));
   ASSERT_FALSE (input->sharesConnectivity ());
-  GeodesicAligner aligner;
-  aligner.setInputSequence (input);
-  std::vector<AlignedInterval> aligned;
-  aligner.align (aligned);
+  const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (input);
   ASSERT_EQ (aligned.size (), 1u);
   const AlignedInterval& result = aligned[0];
   EXPECT_TRUE (result.frames.sharesConnectivity ());

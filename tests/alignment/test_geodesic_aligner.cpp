@@ -10,6 +10,7 @@
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/synthetic/primitives.h>
 
+#include "align_as_one.h"
 #include "retriangulate.h"
 
 #include <gtest/gtest.h>
@@ -236,14 +237,9 @@ TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
     input->addFrame (frames.back ().mesh);
   }
   ASSERT_FALSE (input->sharesConnectivity ());
-  GeodesicAligner aligner;
-  aligner.setInputSequence (input);
-  std::vector<AlignedInterval> aligned;
-  aligner.align (aligned);
+  const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (input);
   ASSERT_EQ (aligned.size (), 1u);
   const AlignedInterval& result = aligned[0];
-  for (const std::string& warning : result.warnings)
-    std::printf ("[ warning  ] %s\n", warning.c_str ());
   EXPECT_TRUE (result.deformed);
   EXPECT_EQ (result.leaves.size (), tipJoints (truth.ground_truth).size ());
 
@@ -288,7 +284,7 @@ TEST_P (VaryingConnectivity, DeformedReferenceLiesOnEveryFrame)
   const auto [preset, seed, noise] = GetParam ();
   const synthetic::SyntheticSequence sequence = generate (preset, static_cast<std::uint64_t> (seed), false, noise);
   const MeshSequence::Ptr input = window (sequence);
-  GeodesicAligner aligner;
+  GeodesicAligner aligner;  // kept: its per-frame leaf counts are checked below
   aligner.setInputSequence (input);
   std::vector<AlignedInterval> aligned;
   aligner.align (aligned);
@@ -429,10 +425,7 @@ TEST (GeodesicAligner, TooFewLeavesAndPiecesAreDiagnosedNotFatal)
     faces.bottomRows (a.faceCount ()) = a.faces ().array () + a.vertexCount ();
     input->addFrame (TriangleMesh (vertices, faces));
   }
-  GeodesicAligner aligner;
-  aligner.setInputSequence (input);
-  std::vector<AlignedInterval> aligned;
-  aligner.align (aligned);
+  const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (input);
   ASSERT_EQ (aligned.size (), 1u);
   const AlignedInterval& result = aligned[0];
   bool few = false, pieces = false;
