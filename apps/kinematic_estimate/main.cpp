@@ -1,7 +1,7 @@
 // kinematic_estimate: a mesh sequence in, its kinematic structure out (Steps I-III of
-// Mukasa et al. 2014). Stages implemented so far: load, topology (Step I), alignment (Step II),
-// cones (Step III.i).
-#include "cone_stage.h"
+// Mukasa et al. 2014): load, topology (Step I), alignment (Step II), kinematics (Step III:
+// cones, cylinders, the joint tree, fixed bone lengths), written as skeleton.json.
+#include "kinematics_stage.h"
 #include "run_report.h"
 
 #include <app_main.h>
@@ -34,7 +34,7 @@ struct Options
 {
   std::string input;
   std::string output;
-  std::string stop_after = "cones";
+  std::string stop_after = "skeleton";
   int threads = 0;
   bool quiet = false;
   // Step I
@@ -53,8 +53,8 @@ struct Options
   int arap_iterations = GeodesicAligner ().getArapIterations ();
   double constraint_weight = GeodesicAligner ().getConstraintWeight ();
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
-  // Step III.i
-  apps::ConeStageOptions cones;
+  // Step III
+  apps::KinematicsStageOptions cones;
 };
 
 const std::map<std::string, MuMethod> kMuMethods = {{"sampled", MuMethod::Sampled}, {"exact", MuMethod::Exact}};
@@ -249,7 +249,8 @@ prepareOutput (const std::string& output)
   if (fs::exists (output) && !fs::is_directory (output))
     throw KinematicsException ("--output '" + output + "' is a file, not a folder");
   fs::create_directories (output);
-  std::vector<fs::path> earlier{fs::path (output) / "report.json"};
+  std::vector<fs::path> earlier{fs::path (output) / "report.json", fs::path (output) / "skeleton.json",
+                               fs::path (output) / "measured_skeleton.json"};
   const std::regex result_name ("(frame_[0-9]+|interval_[0-9]+)\\.ply");
   for (const char* folder : {"aligned", "labels"})
     if (fs::is_directory (fs::path (output) / folder))
@@ -277,6 +278,9 @@ run (const Options& options)
     const std::vector<AlignedInterval> aligned = runAlignment (sequence, intervals, std::move (mu), options, bar, report);
     if (options.stop_after == "cones")
       apps::runConeStage (aligned, options.cones, options.output, bar.callback (), report);
+    else if (options.stop_after == "skeleton")
+      apps::runSkeletonStage (aligned, options.cones, report.json ()["input"].get<std::string> (), options.output,
+                              bar.callback (), report);
   }
   bar.finish ();
 
@@ -302,7 +306,7 @@ main (int argc, char** argv)
                   "a built-in synthetic human (40 frames, seed 1, a hand touching the body)");
   app.add_option ("-o,--output", options.output, "Folder for report.json and the results")->required ();
   app.add_option ("--stop-after", options.stop_after, "Last stage to run")
-      ->check (CLI::IsMember ({"topology", "alignment", "cones"}))
+      ->check (CLI::IsMember ({"topology", "alignment", "cones", "skeleton"}))
       ->capture_default_str ();
   app.add_option ("--threads", options.threads, "Worker threads (0: all cores)")
       ->check (CLI::NonNegativeNumber)
@@ -389,6 +393,25 @@ main (int argc, char** argv)
   app.add_option ("--annulus-width", options.cones.annulus_width,
                   "Annulus width as a fraction of the largest leaf distance")
       ->check (CLI::Range (0.005, 0.5))
+      ->capture_default_str ()
+      ->group (step3);
+  app.add_option ("--frame-step", options.cones.frame_step,
+                  "Rigid motions compare frames t and t + this (the paper: 1, consecutive frames)")
+      ->check (CLI::Range (1, 1000))
+      ->capture_default_str ()
+      ->group (step3);
+  app.add_option ("--compare-with-reference", options.cones.compare_with_reference,
+                  "Rigid motions compare every frame with the interval's reference frame instead of "
+                  "t with t + frame-step (beyond the paper)")
+      ->capture_default_str ()
+      ->group (step3);
+  app.add_option ("--noise-floor", options.cones.noise_floor,
+                  "Residual per vertex that is no evidence of a joint (eq. 11), fraction of the diagonal")
+      ->check (CLI::Range (1e-9, 0.1))
+      ->capture_default_str ()
+      ->group (step3);
+  app.add_option ("--symmetric-seed", options.cones.symmetric_seed,
+                  "Also test the annulus after a lone non-rigid annulus backwards (beyond the paper)")
       ->capture_default_str ()
       ->group (step3);
   return apps::runApp (app, argc, argv, [&] { return run (options); });

@@ -8,14 +8,19 @@ if(NOT TARGET Ceres::ceres)
   endif()
 endif()
 
-# Step III.i (Mukasa et al. 2014, section 6.1): annuli and cones, rigid motion fitting,
-# merge-error clustering into kinematic cones.
+# Step III (Mukasa et al. 2014, section 6): annuli and cones, rigid motion fitting, merge-error
+# clustering into kinematic cones (III.i) and cylinders (III.ii), the joint tree and fixed bone
+# lengths (III.iii).
 pcl_kinematics_add_module(kinematics
   SOURCES
     src/rigid_motion.cpp
     src/annulus_partition.cpp
     src/merge_error.cpp
+    src/annulus_clustering.cpp
     src/kinematic_cone_estimator.cpp
+    src/kinematic_cylinders.cpp
+    src/kinematic_estimator.cpp
+    src/joint_pivot.cpp
     src/bone_length_optimizer.cpp
     src/joint_tree.cpp
   PUBLIC_DEPS pcl_kinematics::geodesic

@@ -1,6 +1,7 @@
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/kinematics/kinematic_cone_estimator.h>
-#include <pcl/kinematics/synthetic/articulated_body_generator.h>
+
+#include "scenario.h"
 
 #include <gtest/gtest.h>
 
@@ -18,9 +19,10 @@ using namespace pcl::kinematics::synthetic;
 
 namespace {
 
-// ~7,000 vertices (human, quadruped) and ~11,000 (octopus), 24 frames: about 1 s in all.
-constexpr int kFrames = 24;
-constexpr int kResolution = 96;
+using pcl::kinematics::testing::kFrames;
+using pcl::kinematics::testing::makeScenario;
+using pcl::kinematics::testing::nearestVertex;
+using pcl::kinematics::testing::Scenario;
 
 /** The settings these tests recommend for 24-frame intervals of LBS-skinned bodies, chosen on
   * seeds 41-46 (not the seeds below): annuli of 1/40 (1/25 leaves 2-3 annuli per quadruped leg
@@ -34,58 +36,6 @@ configure (KinematicConeEstimator& estimator)
   estimator.setFrameStep (4);
   estimator.setNoiseFloor (1e-3);
   estimator.setSymmetricSeedTest (true);
-}
-
-/** Scaffolding, not library code: Step II's output as the generator can give it directly. With
-  * fixed connectivity all frames share the reference topology, and the leaves are the surface
-  * vertices nearest the ground-truth tip joints of the middle frame.
-  */
-struct Scenario
-{
-  SyntheticSequence sequence;
-  AlignedInterval::Ptr interval;
-  std::vector<int> tip_joints;  // tip_joints[l]: the joint of leaf l
-};
-
-int
-nearestVertex (const TriangleMesh& mesh, const Eigen::Vector3d& p)
-{
-  Eigen::Index best = 0;
-  (mesh.vertices ().rowwise () - p.transpose ()).rowwise ().squaredNorm ().minCoeff (&best);
-  return static_cast<int> (best);
-}
-
-Scenario
-makeScenario (const std::string& preset, std::uint64_t seed, double noise)
-{
-  ArticulatedBodyGenerator generator;
-  generator.setPreset (preset);
-  generator.setFrameCount (kFrames);
-  generator.setSeed (seed);
-  generator.setNoise (noise);
-  generator.setFixedConnectivity (true);
-  generator.setResolution (kResolution);
-  Scenario s;
-  generator.generate (s.sequence);
-  auto interval = std::make_shared<AlignedInterval> ();
-  interval->interval = Interval{0, kFrames - 1};
-  interval->reference_frame = kFrames / 2;
-  interval->frames = s.sequence.frames;
-  interval->deformed = false;
-  const Skeleton& gt = s.sequence.ground_truth;
-  const TriangleMesh& reference = interval->frames[interval->reference_frame];
-  for (int j = 0; j < gt.jointCount (); ++j)
-  {
-    if (gt.joints[j].parent < 0 || !gt.children (j).empty ())
-      continue;
-    Leaf leaf;
-    leaf.reference_vertex = nearestVertex (reference, *gt.positions[interval->reference_frame][j]);
-    leaf.track.assign (kFrames, leaf.reference_vertex);
-    interval->leaves.push_back (leaf);
-    s.tip_joints.push_back (j);
-  }
-  s.interval = interval;
-  return s;
 }
 
 Eigen::Vector3d

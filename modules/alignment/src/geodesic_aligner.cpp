@@ -291,6 +291,39 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   deformInterval (interval, result, done);
 }
 
+namespace {
+
+/** Per reference vertex, how far its match's displacement from the guess, target[match[v]] -
+  * guess[v], lies from the component-wise median displacement of its 1-ring: a limb that moves
+  * fast moves as a whole, while a match that slid round a limb (whose cross-section lies at
+  * almost the same distances from every leaf) disagrees with its neighbours. */
+std::vector<double>
+displacementDisagreement (const MeshTopology& topology, const TriangleMesh& target, const Eigen::VectorXi& match,
+                          const Vertices& guess)
+{
+  const int n = static_cast<int> (guess.rows ());
+  Vertices displacement (n, 3);
+  for (int v = 0; v < n; ++v)
+    displacement.row (v) = target.vertices ().row (match[v]) - guess.row (v);
+  std::vector<double> disagreement (static_cast<std::size_t> (n));
+  std::vector<double> ring;
+  for (int v = 0; v < n; ++v)
+  {
+    Eigen::RowVector3d ring_median;
+    for (int c = 0; c < 3; ++c)
+    {
+      ring.assign (1, displacement (v, c));
+      for (int i = topology.neighborOffsets ()[v]; i < topology.neighborOffsets ()[v + 1]; ++i)
+        ring.push_back (displacement (topology.neighbors ()[i], c));
+      ring_median[c] = median (ring);
+    }
+    disagreement[v] = (displacement.row (v) - ring_median).norm ();
+  }
+  return disagreement;
+}
+
+}  // namespace
+
 void
 GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done)
 {
@@ -403,9 +436,7 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         Eigen::VectorXd distance;
         // Eqs. (5)-(6), through GeodesicCorrespondence.
         correspondence.determineCorrespondences (match, distance);
-        std::vector<double> displacement (static_cast<std::size_t> (n));
-        for (int v = 0; v < n; ++v)
-          displacement[v] = (target.vertices ().row (match[v]) - guess.row (v)).norm ();
+        const std::vector<double> displacement = displacementDisagreement (reference.topology (), target, match, guess);
         const double distance_limit =
             rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);
         const double displacement_limit = rejection_factor_ * std::max (median (displacement), mean_edge);

@@ -1,7 +1,7 @@
 #include <pcl/kinematics/kinematics/kinematic_cone_estimator.h>
 
 #include <pcl/kinematics/common/exceptions.h>
-#include <pcl/kinematics/kinematics/merge_error.h>
+#include <pcl/kinematics/kinematics/annulus_clustering.h>
 
 #include <algorithm>
 #include <cmath>
@@ -28,160 +28,6 @@ KinematicCone::clusteredSubSurfaces () const
 }
 
 namespace {
-
-/** A run of annuli first .. last (inclusive) that share a cluster. */
-struct AnnulusRange
-{
-  int first;
-  int last;
-};
-
-/** The rigid motions of one cone's annuli between frames t and t + step, and the averaged
-  * merge-error of annulus k against the cluster of annuli s .. k - 1 (which is all that the
-  * clustering ever asks, so it is memoised and the threshold sweep reuses it).
-  */
-class ConeMotion
-{
-public:
-  ConeMotion (const MeshSequence& frames, const Cone& cone, RigidFitMethod method,
-              double floor_per_vertex, int frame_step)
-      : frames_ (frames), cone_ (cone), method_ (method), floor_per_vertex_ (floor_per_vertex),
-        step_ (frame_step)
-  {
-    const int annuli = cone.annulusCount ();
-    const int pairs = std::max (0, frames.size () - step_);
-    moments_.assign (static_cast<std::size_t> (annuli),
-                     std::vector<PointPairMoments> (static_cast<std::size_t> (pairs)));
-    self_.assign (static_cast<std::size_t> (annuli),
-                  std::vector<double> (static_cast<std::size_t> (pairs), 0.0));
-    for (int k = 0; k < annuli; ++k)
-      for (int p = 0; p < pairs; ++p)
-      {
-        const Vertices& from = frames[p].vertices ();
-        const Vertices& to = frames[p + step_].vertices ();
-        const std::vector<int>& annulus = cone.annuli[k];
-        moments_[k][p] = pairMoments (from, to, annulus);
-        RigidMotion own = fitRigidMotion (moments_[k][p]);
-        if (method_ == RigidFitMethod::SumOfNorms)
-          own = fitRigidMotionSumOfNorms (from, to, annulus, own);
-        self_[k][p] = selfError (from, to, annulus, own);
-      }
-  }
-
-  /** The averaged merge-error of annulus k against the cluster first .. k - 1. */
-  double
-  averagedMerge (int first, int k)
-  {
-    return memoised (forward_, first, k, k, first, k);
-  }
-
-  /** The averaged merge-error of annulus k - 1 against annulus k alone (read backwards). */
-  double
-  averagedMergeBackward (int k)
-  {
-    return memoised (backward_, k - 1, k, k - 1, k, k + 1);
-  }
-
-  int
-  annulusCount () const { return cone_.annulusCount (); }
-
-private:
-  /** The averaged merge-error of annulus \a tested moved by the motion of annuli
-    * cluster_first .. cluster_end - 1, memoised in \a memo under (key_a, key_b).
-    */
-  double memoised (std::map<std::pair<int, int>, double>& memo, int key_a, int key_b, int tested,
-                   int cluster_first, int cluster_end)
-  {
-    const auto key = std::make_pair (key_a, key_b);
-    const auto found = memo.find (key);
-    if (found != memo.end ())
-      return found->second;
-    const std::vector<int>& annulus = cone_.annuli[tested];
-    const double floor = floor_per_vertex_ * static_cast<double> (annulus.size ());
-    const int pairs = static_cast<int> (self_[tested].size ());
-    std::vector<double> merge (static_cast<std::size_t> (pairs));
-    std::vector<int> cluster_vertices;
-    if (method_ == RigidFitMethod::SumOfNorms)
-      for (int a = cluster_first; a < cluster_end; ++a)
-        cluster_vertices.insert (cluster_vertices.end (), cone_.annuli[a].begin (),
-                                 cone_.annuli[a].end ());
-    for (int p = 0; p < pairs; ++p)
-    {
-      const Vertices& from = frames_[p].vertices ();
-      const Vertices& to = frames_[p + step_].vertices ();
-      PointPairMoments cluster;
-      for (int a = cluster_first; a < cluster_end; ++a)
-        cluster += moments_[a][p];
-      RigidMotion motion = fitRigidMotion (cluster);
-      if (method_ == RigidFitMethod::SumOfNorms)
-        motion = fitRigidMotionSumOfNorms (from, to, cluster_vertices, motion);
-      merge[p] = mergeError (castError (from, to, annulus, motion), self_[tested][p], floor);
-    }
-    const double average = averagedMergeError (merge);
-    memo.emplace (key, average);
-    return average;
-  }
-
-  const MeshSequence& frames_;
-  const Cone& cone_;
-  RigidFitMethod method_;
-  double floor_per_vertex_;
-  int step_;
-  std::vector<std::vector<PointPairMoments>> moments_;
-  std::vector<std::vector<double>> self_;
-  std::map<std::pair<int, int>, double> forward_;
-  std::map<std::pair<int, int>, double> backward_;
-};
-
-/** Section 6.1.2.3: from A^0 outward, merge A^k into the current cluster while its averaged
-  * merge-error is below theta_r; otherwise A^k stays alone and clustering restarts at A^(k+1).
-  * Fills merge_errors (NaN for the annuli that start a cluster).
-  */
-std::vector<AnnulusRange>
-clusterAnnuli (ConeMotion& motion, double theta_r, bool symmetric_seed,
-               std::vector<double>* merge_errors)
-{
-  const int count = motion.annulusCount ();
-  if (merge_errors)
-    merge_errors->assign (static_cast<std::size_t> (count),
-                          std::numeric_limits<double>::quiet_NaN ());
-  std::vector<AnnulusRange> clusters;
-  int first = 0;
-  int k = 1;
-  while (first < count)
-  {
-    if (k >= count)
-    {
-      clusters.push_back ({first, count - 1});
-      break;
-    }
-    double merge = motion.averagedMerge (first, k);
-    // A lone seed has no motion of its own to cast yet: the pair may also merge read backwards.
-    if (symmetric_seed && k == first + 1 && first > 0)
-      merge = std::min (merge, motion.averagedMergeBackward (k));
-    if (merge_errors)
-      (*merge_errors)[k] = merge;
-    if (merge < theta_r)
-    {
-      ++k;
-      continue;
-    }
-    clusters.push_back ({first, k - 1});
-    clusters.push_back ({k, k});
-    first = k + 1;
-    k = first + 1;
-  }
-  return clusters;
-}
-
-int
-countClustered (const std::vector<AnnulusRange>& clusters)
-{
-  int clustered = 0;
-  for (const AnnulusRange& c : clusters)
-    clustered += c.last > c.first;
-  return clustered;
-}
 
 void
 validateInterval (const AlignedInterval& interval, int index)
@@ -214,9 +60,9 @@ validateInterval (const AlignedInterval& interval, int index)
 struct IntervalWork
 {
   const AlignedInterval* input = nullptr;
-  /** A deque: ConeMotion keeps references to its cone while mapped cones are appended. */
+  /** A deque: AnnulusMotion keeps references to its cone while mapped cones are appended. */
   std::deque<Cone> cones;
-  std::vector<std::unique_ptr<ConeMotion>> motions;
+  std::vector<std::unique_ptr<AnnulusMotion>> motions;
   /** Per cone: the leaf index (-1 for a cone mapped from a contiguous interval). */
   std::vector<int> leaf_of;
   /** Per cone: the id shared by matched cones across intervals. */
@@ -331,48 +177,6 @@ mapCone (const Cone& cone, const AlignedInterval& from, const AlignedInterval& t
   while (!mapped.annuli.empty () && mapped.annuli.back ().empty ())
     mapped.annuli.pop_back ();
   return mapped;
-}
-
-/** The annulus flags of a clustering: one-annulus clusters other than the leaf's are non-rigid. */
-std::vector<bool>
-nonRigidFlags (const std::vector<AnnulusRange>& clusters, int annuli)
-{
-  std::vector<bool> flags (static_cast<std::size_t> (annuli), false);
-  for (std::size_t c = 1; c < clusters.size (); ++c)
-    if (clusters[c].first == clusters[c].last)
-      flags[clusters[c].first] = true;
-  return flags;
-}
-
-/** Areas from per-annulus non-rigid flags: runs of non-rigid annuli are non-rigid areas (section
-  * 6.1.2.3: contiguous non-rigid sub-surfaces form one), the runs between them rigid areas.
-  */
-std::vector<ConeArea>
-areasFromFlags (const std::vector<bool>& flags, const Cone& cone, int& next_label)
-{
-  std::vector<ConeArea> areas;
-  for (int k = 0; k < cone.annulusCount (); ++k)
-  {
-    const AreaKind kind = flags[k] ? AreaKind::NonRigid : AreaKind::Rigid;
-    if (!areas.empty () && areas.back ().kind == kind)
-      areas.back ().last_annulus = k;
-    else
-    {
-      ConeArea area;
-      area.kind = kind;
-      area.first_annulus = k;
-      area.last_annulus = k;
-      areas.push_back (area);
-    }
-  }
-  for (ConeArea& area : areas)
-  {
-    area.label = next_label++;
-    for (int k = area.first_annulus; k <= area.last_annulus; ++k)
-      area.vertices.insert (area.vertices.end (), cone.annuli[k].begin (), cone.annuli[k].end ());
-    std::sort (area.vertices.begin (), area.vertices.end ());
-  }
-  return areas;
 }
 
 }  // namespace
@@ -532,10 +336,12 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   {
     const AlignedInterval& interval = *w.input;
     const double floor_per_vertex = noise_floor_ * referenceOf (interval).boundingBoxDiagonal ();
-    const int step = std::min (frame_step_, std::max (1, interval.frames.size () - 1));
+    const std::vector<std::pair<int, int>> pairs = motionFramePairs (
+        interval.frames.size (), frame_step_,
+        compare_with_reference_ ? interval.reference_frame - interval.interval.begin : -1);
     for (const Cone& cone : w.cones)
-      w.motions.push_back (std::make_unique<ConeMotion> (interval.frames, cone, fit_method_,
-                                                         floor_per_vertex, step));
+      w.motions.push_back (std::make_unique<AnnulusMotion> (interval.frames, cone, fit_method_,
+                                                         floor_per_vertex, pairs));
   }
   reportProgress (progress_, "cones", 1, 2);
 

@@ -33,10 +33,11 @@ namespace kinematics {
   * - each frame's coordinates are scaled so that its leaf-to-leaf distances sum to the
   *   reference's (the surface stretches a little where limbs bend);
   * - a match is rejected when its geodesic-coordinate distance exceeds
-  *   getRejectionFactor () x the frame's median, or when its target lies farther from the
-  *   starting guess than getRejectionFactor () x the median such displacement (a match that
-  *   slid round a limb, whose cross-section all lies at almost the same distances from the
-  *   leaves); a rejected vertex is pulled to the closest point of the target surface instead
+  *   getRejectionFactor () x the frame's median, or when its displacement from the starting
+  *   guess disagrees with the median displacement of its 1-ring by more than
+  *   getRejectionFactor () x the median disagreement (a match that slid round a limb, whose
+  *   cross-section all lies at almost the same distances from the leaves; a fast limb moves as
+  *   a whole and keeps its matches); a rejected vertex is pulled to the closest point of the target surface instead
   *   (every vertex keeps a constraint, so the factorisation is computed once per interval);
   * - getRefinementRounds () ICP-like rounds follow: the targets become the closest points of
   *   the target surface to the current result (SurfaceProjection::projectFrom, warm-started

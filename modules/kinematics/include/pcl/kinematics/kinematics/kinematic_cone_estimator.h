@@ -137,6 +137,19 @@ public:
   int
   getFrameStep () const { return frame_step_; }
 
+  /** \brief Whether the rigid motions compare every frame with the interval's reference frame
+    * instead of frame t with t + step (default false: the paper's consecutive frames). Beyond
+    * the paper: the motion since the reference frame grows with the bend of a joint, while
+    * the per-frame jitter of Step II's alignment does not, so a joint stands out of the noise
+    * that hides it between consecutive frames. setFrameStep () is then unused.
+    */
+  void
+  setCompareWithReference (bool compare) { compare_with_reference_ = compare; }
+
+  /** \brief Whether every frame is compared with the reference frame. */
+  bool
+  getCompareWithReference () const { return compare_with_reference_; }
+
   /** \brief Whether a cluster restarted after a non-rigid annulus (a lone seed) also merges
     * its next annulus when the test passes read backwards, the seed cast by the next annulus'
     * motion (default false: the paper's one-way test). The merge-error divides by the tested
@@ -216,6 +229,7 @@ private:
   int min_piece_vertices_ = 3;
   int frame_step_ = 1;
   bool symmetric_seed_ = false;
+  bool compare_with_reference_ = false;
   bool integrate_ = true;
   double leaf_match_distance_ = 0.1;
   ProgressCallback progress_;

@@ -1,0 +1,61 @@
+#pragma once
+
+#include "run_report.h"
+
+#include <pcl/kinematics/common/aligned_interval.h>
+#include <pcl/kinematics/common/progress.h>
+#include <pcl/kinematics/kinematics/kinematic_estimator.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace kinematics {
+namespace apps {
+
+/** \brief The settings of Step III that kinematic_estimate exposes. */
+struct KinematicsStageOptions
+{
+  /** \brief The merge threshold theta_r as a number, or "auto" (sweep, paper's criterion). */
+  std::string theta_r = "1.2";
+  /** \brief Annulus width as a fraction of the largest leaf distance (paper: 1/25). */
+  double annulus_width = recommendedConeSettings ().getAnnulusWidthFraction ();
+  /** \brief Rigid motions compare frames t and t + frame_step (paper: 1). */
+  int frame_step = recommendedConeSettings ().getFrameStep ();
+  /** \brief Compare every frame with the reference frame instead of t with t + frame_step. */
+  bool compare_with_reference = recommendedConeSettings ().getCompareWithReference ();
+  /** \brief Noise floor of eq. (11) per vertex, fraction of the diagonal. */
+  double noise_floor = recommendedConeSettings ().getNoiseFloor ();
+  /** \brief Whether a lone seed annulus is also tested backwards. */
+  bool symmetric_seed = recommendedConeSettings ().getSymmetricSeedTest ();
+};
+
+/** \brief theta_r from its option text: a positive number, or empty for "auto".
+  * \throws KinematicsException for anything else.
+  */
+std::optional<double>
+parseMergeThreshold (const std::string& text);
+
+/** \brief Runs Step III.i only (KinematicConeEstimator) on Step II's intervals, writes each
+  * interval's reference mesh coloured by cone area as DIR/labels/interval_NN.ply (int vertex
+  * property `label`: -1 undefined, otherwise the area id) and fills report.json's "theta_r"
+  * and per-interval "cones".
+  */
+void
+runConeStage (const std::vector<AlignedInterval>& aligned, const KinematicsStageOptions& options,
+              const std::string& output_dir, const ProgressCallback& progress, RunReport& report);
+
+/** \brief Runs the whole of Step III (KinematicEstimator): like runConeStage, but the label
+  * meshes show the areas of the cones and cylinders (every vertex labelled), report.json gains
+  * the "segmentation" and "skeleton" sections, and the structure is written, last, to
+  * DIR/skeleton.json with \a source as its source.
+  */
+void
+runSkeletonStage (const std::vector<AlignedInterval>& aligned, const KinematicsStageOptions& options,
+                  const std::string& source, const std::string& output_dir, const ProgressCallback& progress,
+                  RunReport& report);
+
+}  // namespace apps
+}  // namespace kinematics
+}  // namespace pcl

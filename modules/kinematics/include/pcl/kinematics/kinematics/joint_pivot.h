@@ -1,0 +1,37 @@
+#pragma once
+
+#include <pcl/kinematics/kinematics/rigid_motion.h>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace pcl {
+namespace kinematics {
+
+/** \brief The point that the rigid parts meeting at a joint all carry along: the x, in the
+  * reference frame, that minimises sum_f sum_{p<q} |P_f x - Q_f x|^2, where P_f and Q_f move
+  * parts p and q from the reference frame to frame f (the least-squares centre of rotation of
+  * O'Brien et al. 2000). Beyond the paper, which places a joint at the centroid of its non-rigid
+  * area: that centroid lies wherever the ring happens to cut the limb, off the centre of
+  * rotation when the ring is oblique or the flesh bulges.
+  *
+  * A hinge fixes the point only up to its axis, and a joint that did not move does not fix it at
+  * all; \a prior (the area's centroid) fills those directions, weighted by \a prior_weight times
+  * the mean curvature of the data term, so that it does not pull against real motion.
+  * \param[in] parts parts[p][f]: the motion of part p from the reference frame to frame f; all
+  *            parts have the same number of frames
+  * \param[in] prior where the joint is when the motions say nothing
+  * \param[in] prior_weight relative weight of the prior
+  * \return the pivot in reference-frame coordinates (\a prior with fewer than two parts)
+  */
+Eigen::Vector3d
+fitJointPivot (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& prior,
+               double prior_weight = 0.01);
+
+/** \brief Where the pivot \a x is in frame \a f: the mean of its images under every part's motion. */
+Eigen::Vector3d
+pivotInFrame (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& x, int f);
+
+}  // namespace kinematics
+}  // namespace pcl

@@ -1,0 +1,158 @@
+#pragma once
+
+#include <pcl/kinematics/common/aligned_interval.h>
+#include <pcl/kinematics/common/progress.h>
+#include <pcl/kinematics/kinematics/bone_length_optimizer.h>
+#include <pcl/kinematics/kinematics/kinematic_cone_estimator.h>
+#include <pcl/kinematics/kinematics/kinematic_structure.h>
+
+#include <memory>
+#include <vector>
+
+namespace pcl {
+namespace kinematics {
+
+/** \brief Step III.i settings that do better than the paper's on every body measured
+  * (doc/kinematics.md): annuli of 1/40 of the leaf's extent, every frame compared with the
+  * interval's reference frame, a noise floor of 1e-3 of the diagonal and the two-way seed test;
+  * theta_r stays 1.2. kinematic_estimate uses them by default.
+  */
+KinematicConeEstimator
+recommendedConeSettings ();
+
+/** \brief Step III of Mukasa et al. 2014 as a whole: from Step II's aligned intervals to a
+  * tree of joints with one length per bone.
+  *
+  * - III.i (section 6.1): kinematic cones, by KinematicConeEstimator (configure it with
+  *   setConeEstimator, or the merge threshold with setMergeThreshold / setAutoMergeThreshold).
+  * - III.ii (section 6.2): kinematic cylinders grown into the undefined area until every vertex
+  *   is rigid or non-rigid (growKinematicCylinders).
+  * - III.iii (section 6.3): joints at the per-frame centroids of the non-rigid areas; candidate
+  *   bones between joints whose areas touch each other or one rigid part; leaf bones from each
+  *   tip to the geodesically nearest joint; joints of contiguous intervals identified at their
+  *   boundary frames; the redundant bones removed by a minimum spanning tree weighted by length
+  *   variation (6.3.2); the bone lengths fixed by BoneLengthOptimizer, which also places the
+  *   joints a frame did not measure (a tip hidden by contact) and marks them inferred.
+  *
+  * \code
+  * pcl::kinematics::KinematicEstimator estimator;
+  * estimator.setInputIntervals (aligned);          // Step II's output
+  * estimator.setAutoMergeThreshold (true);         // or setMergeThreshold (1.2)
+  * pcl::kinematics::KinematicStructure structure;
+  * estimator.estimate (structure);
+  * pcl::kinematics::io::writeSkeleton ("skeleton.json", structure.skeleton);
+  * \endcode
+  */
+class KinematicEstimator
+{
+public:
+  using Ptr = std::shared_ptr<KinematicEstimator>;
+  using ConstPtr = std::shared_ptr<const KinematicEstimator>;
+
+  /** \brief Default distance within which joints of contiguous intervals are the same joint,
+    * as a fraction of the bounding-box diagonal (EVALUATION.md's matching radius). */
+  static constexpr double kDefaultJointMatchDistance = 0.05;
+  /** \brief Default fraction of a cone's rigid area inside other cones that makes it an
+    * overlap (section 6.2.1). */
+  static constexpr double kDefaultOverlapFraction = 0.2;
+
+  /** \brief An estimator with the paper's settings (see recommendedConeSettings () for
+    * better ones). */
+  KinematicEstimator () = default;
+
+  /** \brief The intervals to process (Step II's output), in sequence order, covering the
+    * sequence's frames 0 .. F-1.
+    */
+  void
+  setInputIntervals (const std::vector<AlignedInterval::ConstPtr>& intervals) { intervals_ = intervals; }
+
+  /** \brief The intervals to process, copied. */
+  void
+  setInputIntervals (const std::vector<AlignedInterval>& intervals);
+
+  /** \brief The intervals to process. */
+  const std::vector<AlignedInterval::ConstPtr>&
+  getInputIntervals () const { return intervals_; }
+
+  /** \brief Step III.i's settings (annulus width, frame step, noise floor, theta_r, ...); its
+    * own input intervals are ignored. Step III.ii clusters its cylinders with the same settings.
+    */
+  void
+  setConeEstimator (const KinematicConeEstimator& estimator) { cones_ = estimator; }
+
+  /** \brief Step III.i's settings. */
+  const KinematicConeEstimator&
+  getConeEstimator () const { return cones_; }
+
+  /** \brief A fixed merge threshold theta_r (default 1.2, section 6.1.2.3). */
+  void
+  setMergeThreshold (double theta_r) { cones_.setMergeThreshold (theta_r); }
+
+  /** \brief The fixed merge threshold theta_r. */
+  double
+  getMergeThreshold () const { return cones_.getMergeThreshold (); }
+
+  /** \brief Chooses theta_r by the paper's criterion (most clustered sub-surfaces, Fig. 11). */
+  void
+  setAutoMergeThreshold (bool automatic) { cones_.setAutoMergeThreshold (automatic); }
+
+  /** \brief Whether theta_r is chosen automatically. */
+  bool
+  getAutoMergeThreshold () const { return cones_.getAutoMergeThreshold (); }
+
+  /** \brief Fraction of a cone's rigid area inside other cones above which it is cut off as an
+    * overlap (default 0.2; section 6.2.1).
+    */
+  void
+  setOverlapFraction (double fraction) { overlap_fraction_ = fraction; }
+
+  /** \brief The overlap fraction. */
+  double
+  getOverlapFraction () const { return overlap_fraction_; }
+
+  /** \brief Distance within which a joint of one interval, at its first frame, is the joint of
+    * the previous intervals at their last known position, as a fraction of the bounding-box
+    * diagonal (default 0.05).
+    */
+  void
+  setJointMatchDistance (double fraction) { joint_match_distance_ = fraction; }
+
+  /** \brief The joint match distance (fraction of the diagonal). */
+  double
+  getJointMatchDistance () const { return joint_match_distance_; }
+
+  /** \brief The bone-length optimisation's settings (smoothness, iterations); its input is
+    * ignored.
+    */
+  void
+  setBoneLengthOptimizer (const BoneLengthOptimizer& optimizer) { bones_ = optimizer; }
+
+  /** \brief The bone-length optimisation's settings. */
+  const BoneLengthOptimizer&
+  getBoneLengthOptimizer () const { return bones_; }
+
+  /** \brief Receives progress reports (stages "cones", "cylinders", "skeleton"). */
+  void
+  setProgressCallback (ProgressCallback callback) { progress_ = std::move (callback); }
+
+  /** \brief Runs Step III.
+    * \param[out] structure the joint tree with fixed bone lengths and per-frame positions, the
+    *             cones, and every interval's rigid and non-rigid areas
+    * \throws KinematicsException on no input, intervals that do not cover the frames in order,
+    *         invalid settings, or when no joint is found at all (nothing bent in any interval),
+    *         saying which.
+    */
+  void
+  estimate (KinematicStructure& structure) const;
+
+private:
+  std::vector<AlignedInterval::ConstPtr> intervals_;
+  KinematicConeEstimator cones_;
+  BoneLengthOptimizer bones_;
+  double overlap_fraction_ = kDefaultOverlapFraction;
+  double joint_match_distance_ = kDefaultJointMatchDistance;
+  ProgressCallback progress_;
+};
+
+}  // namespace kinematics
+}  // namespace pcl

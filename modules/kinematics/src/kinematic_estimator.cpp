@@ -1,0 +1,542 @@
+#include <pcl/kinematics/kinematics/kinematic_estimator.h>
+
+#include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/geodesic/geodesic_distance.h>
+#include <pcl/kinematics/kinematics/joint_pivot.h>
+#include <pcl/kinematics/kinematics/joint_tree.h>
+#include <pcl/kinematics/kinematics/kinematic_cylinders.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+
+namespace pcl {
+namespace kinematics {
+namespace {
+
+/** Union-find over small index sets. */
+class DisjointSets
+{
+public:
+  explicit DisjointSets (int count) : parent_ (static_cast<std::size_t> (count))
+  {
+    std::iota (parent_.begin (), parent_.end (), 0);
+  }
+
+  int
+  find (int x)
+  {
+    while (parent_[x] != x)
+      x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+
+  void
+  unite (int a, int b) { parent_[find (b)] = find (a); }
+
+private:
+  std::vector<int> parent_;
+};
+
+/** A joint of one interval (section 6.3.1): a non-rigid area, or a tip. */
+struct LocalJoint
+{
+  bool tip = false;
+  /** positions[i]: in frame interval.begin + i. */
+  std::vector<Eigen::Vector3d> positions;
+  /** The joint of the whole sequence it was identified with. */
+  int global = -1;
+};
+
+/** Section 6.3.1: one interval's joints and candidate bones. */
+struct PartialStructure
+{
+  std::vector<LocalJoint> joints;
+  std::vector<std::pair<int, int>> bones;
+};
+
+const TriangleMesh&
+referenceOf (const AlignedInterval& interval)
+{
+  return interval.frames[interval.reference_frame - interval.interval.begin];
+}
+
+/** Area-weighted centroid of \a vertices in every frame of \a interval (section 6.3.1: a joint
+  * is the centroid of its non-rigid area). Weights come from the reference mesh, so that a
+  * denser triangulation on one side of a ring does not pull the centroid there. */
+std::vector<Eigen::Vector3d>
+centroidTrack (const AlignedInterval& interval, const std::vector<int>& vertices)
+{
+  const Eigen::VectorXd& weights = referenceOf (interval).vertexAreas ();
+  double total = 0.0;
+  for (int v : vertices)
+    total += weights[v];
+  std::vector<Eigen::Vector3d> track;
+  for (int f = 0; f < interval.frames.size (); ++f)
+  {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero ();
+    for (int v : vertices)
+      sum += (total > 0.0 ? weights[v] : 1.0) * interval.frames[f].vertex (v);
+    track.push_back (sum / (total > 0.0 ? total : static_cast<double> (vertices.size ())));
+  }
+  return track;
+}
+
+/** Pairs of areas that share a vertex or are joined by a mesh edge. */
+std::set<std::pair<int, int>>
+adjacentAreas (const TriangleMesh& reference, const std::vector<SurfaceArea>& areas)
+{
+  std::vector<std::vector<int>> areas_of_vertex (static_cast<std::size_t> (reference.vertexCount ()));
+  for (const SurfaceArea& area : areas)
+    for (int v : area.vertices)
+      areas_of_vertex[v].push_back (area.label);
+  std::set<std::pair<int, int>> pairs;
+  auto link = [&] (int a, int b) {
+    if (a != b)
+      pairs.emplace (std::min (a, b), std::max (a, b));
+  };
+  for (const auto& here : areas_of_vertex)
+    for (int a : here)
+      for (int b : here)
+        link (a, b);
+  const Edges& edges = reference.topology ().edges ();
+  for (Eigen::Index e = 0; e < edges.rows (); ++e)
+    for (int a : areas_of_vertex[edges (e, 0)])
+      for (int b : areas_of_vertex[edges (e, 1)])
+        link (a, b);
+  return pairs;
+}
+
+/** Shared vertices of two ascending lists, over the smaller list's size. */
+double
+sharedFraction (const std::vector<int>& a, const std::vector<int>& b)
+{
+  std::vector<int> shared;
+  std::set_intersection (a.begin (), a.end (), b.begin (), b.end (), std::back_inserter (shared));
+  const std::size_t smaller = std::min (a.size (), b.size ());
+  return smaller == 0 ? 0.0 : static_cast<double> (shared.size ()) / static_cast<double> (smaller);
+}
+
+/** The rigid motion of \a vertices from the interval's reference frame to each of its frames. */
+std::vector<RigidMotion>
+areaMotions (const AlignedInterval& interval, const std::vector<int>& vertices)
+{
+  const Vertices& reference = referenceOf (interval).vertices ();
+  std::vector<RigidMotion> motions;
+  for (int f = 0; f < interval.frames.size (); ++f)
+    motions.push_back (fitRigidMotion (reference, interval.frames[f].vertices (), vertices));
+  return motions;
+}
+
+/** Section 6.3.1 on one interval: a joint per non-rigid area (areas of overlapping cones that
+  * mostly coincide are one joint), a candidate bone between joints whose areas touch each other
+  * or one rigid part (rigid areas that touch are one part), and a tip per cone whose leaf bone
+  * goes to the joint geodesically nearest to the leaf (section 6.3.2's last step). */
+PartialStructure
+partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation,
+                  const IntervalCones& cones)
+{
+  const TriangleMesh& reference = referenceOf (interval);
+  std::vector<SurfaceArea>& areas = segmentation.areas;
+  const int area_count = static_cast<int> (areas.size ());
+  const std::set<std::pair<int, int>> adjacent = adjacentAreas (reference, areas);
+
+  // Joints: non-rigid areas, those that share most of their vertices united.
+  DisjointSets same_joint (area_count);
+  for (const auto& [a, b] : adjacent)
+    if (areas[a].kind == AreaKind::NonRigid && areas[b].kind == AreaKind::NonRigid
+        && sharedFraction (areas[a].vertices, areas[b].vertices) > 0.5)
+      same_joint.unite (a, b);
+  PartialStructure partial;
+  std::vector<int> joint_of_root (static_cast<std::size_t> (area_count), -1);
+  std::vector<std::vector<int>> joint_vertices;
+  for (SurfaceArea& area : areas)
+  {
+    if (area.kind != AreaKind::NonRigid)
+      continue;
+    int& joint = joint_of_root[same_joint.find (area.label)];
+    if (joint < 0)
+    {
+      joint = static_cast<int> (joint_vertices.size ());
+      joint_vertices.emplace_back ();
+    }
+    area.joint = joint;
+    joint_vertices[joint].insert (joint_vertices[joint].end (), area.vertices.begin (), area.vertices.end ());
+  }
+  for (std::vector<int>& vertices : joint_vertices)
+  {
+    std::sort (vertices.begin (), vertices.end ());
+    vertices.erase (std::unique (vertices.begin (), vertices.end ()), vertices.end ());
+  }
+
+  // Rigid parts: rigid areas that touch move as one.
+  DisjointSets same_part (area_count);
+  for (const auto& [a, b] : adjacent)
+    if (areas[a].kind == AreaKind::Rigid && areas[b].kind == AreaKind::Rigid)
+      same_part.unite (a, b);
+  std::set<std::pair<int, int>> bones;
+  std::vector<std::set<int>> joints_of_part (static_cast<std::size_t> (area_count));
+  for (const auto& [a, b] : adjacent)
+  {
+    const SurfaceArea& x = areas[a];
+    const SurfaceArea& y = areas[b];
+    if (x.joint >= 0 && y.joint >= 0 && x.joint != y.joint)
+      bones.emplace (std::min (x.joint, y.joint), std::max (x.joint, y.joint));
+    if (x.joint >= 0 && y.kind == AreaKind::Rigid)
+      joints_of_part[same_part.find (b)].insert (x.joint);
+    if (y.joint >= 0 && x.kind == AreaKind::Rigid)
+      joints_of_part[same_part.find (a)].insert (y.joint);
+  }
+  for (const std::set<int>& joints : joints_of_part)
+    for (int a : joints)
+      for (int b : joints)
+        if (a < b)
+          bones.emplace (a, b);
+  partial.bones.assign (bones.begin (), bones.end ());
+
+  // Each joint at the point its neighbouring rigid areas all carry along (fitJointPivot),
+  // starting from the centroid of its area; a joint with fewer than two rigid neighbours stays
+  // at the centroid. Areas, not parts: a part of touching rigid areas may reach across other
+  // joints (cones overlap at the trunk), and its one motion would not be either side's.
+  std::vector<std::set<int>> rigid_neighbours (joint_vertices.size ());
+  for (const auto& [a, b] : adjacent)
+  {
+    if (areas[a].joint >= 0 && areas[b].kind == AreaKind::Rigid)
+      rigid_neighbours[areas[a].joint].insert (b);
+    if (areas[b].joint >= 0 && areas[a].kind == AreaKind::Rigid)
+      rigid_neighbours[areas[b].joint].insert (a);
+  }
+  std::map<int, std::vector<RigidMotion>> area_motions;
+  const int reference_index = interval.reference_frame - interval.interval.begin;
+  for (std::size_t j = 0; j < joint_vertices.size (); ++j)
+  {
+    std::vector<Eigen::Vector3d> centroids = centroidTrack (interval, joint_vertices[j]);
+    if (rigid_neighbours[j].size () < 2)
+    {
+      partial.joints.push_back ({false, std::move (centroids), -1});
+      continue;
+    }
+    std::vector<std::vector<RigidMotion>> motions;
+    for (int area : rigid_neighbours[j])
+    {
+      auto found = area_motions.find (area);
+      if (found == area_motions.end ())
+        found = area_motions.emplace (area, areaMotions (interval, areas[area].vertices)).first;
+      motions.push_back (found->second);
+    }
+    const Eigen::Vector3d pivot = fitJointPivot (motions, centroids[reference_index]);
+    LocalJoint joint;
+    for (int f = 0; f < interval.frames.size (); ++f)
+      joint.positions.push_back (pivotInFrame (motions, pivot, f));
+    partial.joints.push_back (std::move (joint));
+  }
+
+  // Tips and their leaf bones.
+  if (partial.joints.empty ())
+    return partial;
+  GeodesicDistance geodesic (reference, GeodesicMethod::FastMarching);
+  Eigen::VectorXd distances;
+  for (const KinematicCone& cone : cones.cones)
+  {
+    geodesic.compute (cone.leaf_vertex, distances);
+    int nearest = -1;
+    double nearest_distance = std::numeric_limits<double>::infinity ();
+    for (std::size_t j = 0; j < joint_vertices.size (); ++j)
+      for (int v : joint_vertices[j])
+        if (distances[v] < nearest_distance)
+        {
+          nearest_distance = distances[v];
+          nearest = static_cast<int> (j);
+        }
+    if (nearest < 0)
+      continue;
+    LocalJoint tip;
+    tip.tip = true;
+    for (int f = 0; f < interval.frames.size (); ++f)
+      tip.positions.push_back (interval.frames[f].vertex (cone.leaf_vertex));
+    partial.bones.emplace_back (nearest, static_cast<int> (partial.joints.size ()));
+    partial.joints.push_back (std::move (tip));
+  }
+  return partial;
+}
+
+/** A joint of the whole sequence. */
+struct GlobalJoint
+{
+  bool tip = false;
+  /** The last frame it was measured in, and where. */
+  int last_frame = -1;
+  Eigen::Vector3d last_position = Eigen::Vector3d::Zero ();
+};
+
+/** Section 6.3.2's integration across intervals: each joint of \a partial (interval starting
+  * at \a begin) is identified with the joint of the earlier intervals whose last known position
+  * is nearest to it at the interval's first frame, within \a radius and of the same kind (tip or
+  * not), each at most once; the others become new joints. Fills LocalJoint::global. */
+void
+identifyJoints (PartialStructure& partial, int begin, double radius, std::vector<GlobalJoint>& global)
+{
+  struct Candidate
+  {
+    double distance;
+    int local, global;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t l = 0; l < partial.joints.size (); ++l)
+    for (std::size_t g = 0; g < global.size (); ++g)
+      if (global[g].tip == partial.joints[l].tip && global[g].last_frame < begin)
+      {
+        const double d = (global[g].last_position - partial.joints[l].positions.front ()).norm ();
+        if (d <= radius)
+          candidates.push_back ({d, static_cast<int> (l), static_cast<int> (g)});
+      }
+  std::sort (candidates.begin (), candidates.end (),
+             [] (const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  std::vector<bool> taken (global.size (), false);
+  for (const Candidate& c : candidates)
+    if (partial.joints[c.local].global < 0 && !taken[c.global])
+    {
+      partial.joints[c.local].global = c.global;
+      taken[c.global] = true;
+    }
+  for (LocalJoint& joint : partial.joints)
+  {
+    if (joint.global < 0)
+    {
+      joint.global = static_cast<int> (global.size ());
+      global.push_back ({joint.tip, -1, Eigen::Vector3d::Zero ()});
+    }
+    global[joint.global].last_frame = begin + static_cast<int> (joint.positions.size ()) - 1;
+    global[joint.global].last_position = joint.positions.back ();
+  }
+}
+
+/** Mean distance between joints \a a and \a b over the frames where both are known. */
+double
+meanDistance (const JointTracks& tracks, int a, int b)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (const auto& frame : tracks)
+    if (frame[a] && frame[b])
+    {
+      sum += (*frame[a] - *frame[b]).norm ();
+      ++count;
+    }
+  return count > 0 ? sum / count : std::numeric_limits<double>::infinity ();
+}
+
+/** Where the candidate bones leave the joints in several groups (a body part whose joints no
+  * rigid area links to the rest), the nearest pair of joints of two groups is linked, until one
+  * group is left, so that the minimum spanning tree spans every joint. Tips are never linked
+  * this way: a tip hangs from its own limb. */
+void
+bridgeGroups (const JointTracks& tracks, const std::vector<bool>& is_tip,
+              std::vector<std::pair<int, int>>& bones)
+{
+  const int count = static_cast<int> (is_tip.size ());
+  while (true)
+  {
+    DisjointSets groups (count);
+    for (const auto& [a, b] : bones)
+      groups.unite (a, b);
+    double best = std::numeric_limits<double>::infinity ();
+    std::pair<int, int> bridge{-1, -1};
+    for (int a = 0; a < count; ++a)
+      for (int b = a + 1; b < count; ++b)
+        if (!is_tip[a] && !is_tip[b] && groups.find (a) != groups.find (b))
+        {
+          const double d = meanDistance (tracks, a, b);
+          if (d < best)
+          {
+            best = d;
+            bridge = {a, b};
+          }
+        }
+    if (bridge.first < 0)
+      return;
+    bones.push_back (bridge);
+  }
+}
+
+/** The root: the interior joint nearest, on average, to the centroid of the surface. */
+int
+chooseRoot (const JointTracks& tracks, const std::vector<bool>& is_tip,
+            const std::vector<Eigen::Vector3d>& surface_centroids)
+{
+  int root = -1;
+  double best = std::numeric_limits<double>::infinity ();
+  for (std::size_t j = 0; j < is_tip.size (); ++j)
+  {
+    if (is_tip[j])
+      continue;
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t f = 0; f < tracks.size (); ++f)
+      if (tracks[f][j])
+      {
+        sum += (*tracks[f][j] - surface_centroids[f]).norm ();
+        ++count;
+      }
+    if (count > 0 && sum / count < best)
+    {
+      best = sum / count;
+      root = static_cast<int> (j);
+    }
+  }
+  return root;
+}
+
+void
+validateIntervals (const std::vector<AlignedInterval::ConstPtr>& intervals)
+{
+  if (intervals.empty ())
+    throw KinematicsException ("kinematic structure: no input interval");
+  int next = 0;
+  for (std::size_t i = 0; i < intervals.size (); ++i)
+  {
+    if (!intervals[i])
+      throw KinematicsException ("kinematic structure: interval " + std::to_string (i) + " is null");
+    const Interval& interval = intervals[i]->interval;
+    if (interval.begin != next || interval.end < interval.begin)
+      throw KinematicsException ("kinematic structure: interval " + std::to_string (i) + " covers frames ["
+                                 + std::to_string (interval.begin) + ", " + std::to_string (interval.end)
+                                 + "], expected it to start at frame " + std::to_string (next));
+    next = interval.end + 1;
+  }
+}
+
+}  // namespace
+
+KinematicConeEstimator
+recommendedConeSettings ()
+{
+  KinematicConeEstimator cones;
+  cones.setAnnulusWidthFraction (1.0 / 40.0);
+  cones.setCompareWithReference (true);
+  cones.setNoiseFloor (1e-3);
+  cones.setSymmetricSeedTest (true);
+  return cones;
+}
+
+void
+KinematicEstimator::setInputIntervals (const std::vector<AlignedInterval>& intervals)
+{
+  intervals_.clear ();
+  for (const AlignedInterval& interval : intervals)
+    intervals_.push_back (std::make_shared<const AlignedInterval> (interval));
+}
+
+void
+KinematicEstimator::estimate (KinematicStructure& structure) const
+{
+  validateIntervals (intervals_);
+  if (!(overlap_fraction_ >= 0.0 && overlap_fraction_ <= 1.0))
+    throw KinematicsException ("kinematic structure: the overlap fraction must be in [0, 1]");
+  if (!(joint_match_distance_ >= 0.0) || !std::isfinite (joint_match_distance_))
+    throw KinematicsException ("kinematic structure: the joint match distance must be non-negative");
+  structure = KinematicStructure ();
+
+  // Step III.i.
+  KinematicConeEstimator cone_estimator = cones_;
+  cone_estimator.setInputIntervals (intervals_);
+  cone_estimator.setProgressCallback (progress_);
+  cone_estimator.estimate (structure.cones);
+
+  // Step III.ii, then 6.3.1 per interval and the identification of joints across intervals.
+  CylinderSettings settings;
+  settings.theta_r = structure.cones.theta_r;
+  settings.fit_method = cones_.getRigidFitMethod ();
+  settings.noise_floor = cones_.getNoiseFloor ();
+  settings.frame_step = cones_.getFrameStep ();
+  settings.compare_with_reference = cones_.getCompareWithReference ();
+  settings.symmetric_seed = cones_.getSymmetricSeedTest ();
+  settings.min_piece_vertices = cones_.getMinPieceVertices ();
+  settings.overlap_fraction = overlap_fraction_;
+  const int frame_count = intervals_.back ()->interval.end + 1;
+  const double radius = joint_match_distance_ * referenceOf (*intervals_.front ()).boundingBoxDiagonal ();
+  std::vector<GlobalJoint> global;
+  std::vector<PartialStructure> partials;
+  for (std::size_t i = 0; i < intervals_.size (); ++i)
+  {
+    const AlignedInterval& interval = *intervals_[i];
+    structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
+    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i]));
+    if (partials.back ().joints.empty ())
+      structure.warnings.push_back ("interval [" + std::to_string (interval.interval.begin) + ", "
+                                    + std::to_string (interval.interval.end)
+                                    + "]: no non-rigid area, so no joint is measured there");
+    identifyJoints (partials.back (), interval.interval.begin, radius, global);
+    reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
+  }
+  // Segmentation areas name their joint by its number in the whole sequence.
+  for (std::size_t i = 0; i < partials.size (); ++i)
+    for (SurfaceArea& area : structure.segmentations[i].areas)
+      if (area.joint >= 0)
+        area.joint = partials[i].joints[area.joint].global;
+
+  const int joint_count = static_cast<int> (global.size ());
+  structure.is_tip.resize (global.size ());
+  std::transform (global.begin (), global.end (), structure.is_tip.begin (), [] (const GlobalJoint& g) { return g.tip; });
+  if (std::find (structure.is_tip.begin (), structure.is_tip.end (), false) == structure.is_tip.end ())
+    throw KinematicsException ("kinematic structure: no joint found: no interval has a non-rigid area (the body "
+                               "did not bend, or theta_r is too high for this motion)");
+
+  // Measured tracks and the candidate bones of the whole sequence.
+  JointTracks tracks (static_cast<std::size_t> (frame_count),
+                      std::vector<Skeleton::Position> (static_cast<std::size_t> (joint_count)));
+  std::set<std::pair<int, int>> candidate_set;
+  for (std::size_t i = 0; i < partials.size (); ++i)
+  {
+    const int begin = intervals_[i]->interval.begin;
+    for (const LocalJoint& joint : partials[i].joints)
+      for (std::size_t f = 0; f < joint.positions.size (); ++f)
+        tracks[begin + f][joint.global] = joint.positions[f];
+    for (const auto& [a, b] : partials[i].bones)
+    {
+      const int ga = partials[i].joints[a].global, gb = partials[i].joints[b].global;
+      if (ga != gb)
+        candidate_set.emplace (std::min (ga, gb), std::max (ga, gb));
+    }
+  }
+  std::vector<std::pair<int, int>> candidates (candidate_set.begin (), candidate_set.end ());
+  bridgeGroups (tracks, structure.is_tip, candidates);
+
+  // Section 6.3.2: the tree.
+  std::vector<Eigen::Vector3d> surface_centroids;
+  for (const AlignedInterval::ConstPtr& interval : intervals_)
+    for (int f = 0; f < interval->frames.size (); ++f)
+      surface_centroids.push_back (interval->frames[f].vertices ().colwise ().mean ().transpose ());
+  const int root = chooseRoot (tracks, structure.is_tip, surface_centroids);
+  const std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root);
+
+  auto measured = std::make_shared<Skeleton> ();
+  int tips = 0, joints = 0;
+  for (int j = 0; j < joint_count; ++j)
+    measured->joints.push_back ({j, structure.is_tip[j] ? "leaf_" + std::to_string (tips++) : "joint_" + std::to_string (joints++), parent[j]});
+  for (int j = 0; j < joint_count; ++j)
+    if (parent[j] >= 0)
+      measured->bones.push_back ({parent[j], j, meanDistance (tracks, parent[j], j)});
+  measured->positions = tracks;
+  for (const AlignedInterval::ConstPtr& interval : intervals_)
+    measured->intervals.push_back (interval->interval);
+  reportProgress (progress_, "skeleton", 1, 2);
+
+  // Fixed bone lengths (after de Aguiar et al. 2006); hidden joints inferred.
+  BoneLengthOptimizer optimizer = bones_;
+  optimizer.setInputSkeleton (measured);
+  optimizer.optimize (structure.skeleton);
+  structure.measured = *measured;
+  structure.inferred = optimizer.getInferred ();
+  structure.bone_fit_rms = optimizer.getResidualRms ();
+  reportProgress (progress_, "skeleton", 2, 2);
+}
+
+}  // namespace kinematics
+}  // namespace pcl
