@@ -4,6 +4,7 @@
 
 #include <pcl/kinematics/common/triangle_mesh.h>
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/skeleton_io.h>
 #include <pcl/kinematics/io/text_file.h>
 
 #include <gmock/gmock.h>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <limits>
 
 namespace fs = std::filesystem;
 using namespace pcl::kinematics;
@@ -108,6 +110,59 @@ TEST_F (KinematicEstimate, ConesStageWritesLabelledReferenceMeshesAndTheConeList
   const TriangleMesh labelled = io::loadMesh ((dir_ / "out" / "labels" / "interval_00.ply").string (), &attributes);
   ASSERT_EQ (static_cast<int> (attributes.labels.size ()), labelled.vertexCount ());
   EXPECT_TRUE (std::any_of (attributes.labels.begin (), attributes.labels.end (), [] (int l) { return l >= 0; }));
+}
+
+TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAreTheBodysTips)
+{
+  // A human of 24 frames (seed 451, not used to choose any setting): the default run goes to
+  // the end and writes skeleton.json, the measured joints, and every vertex labelled.
+  const fs::path frames = dir_ / "human";
+  const auto made = test::runApp ("kinematic_synth", "--preset human --frames 24 --seed 451 --resolution 80 --quiet --output " +
+                                                         frames.string (), dir_);
+  ASSERT_EQ (made.exit_code, 0) << made.err;
+  const fs::path out = dir_ / "out";
+  const auto run = estimate ("--input " + frames.string () + " --output " + out.string ());
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const Skeleton estimate = io::readSkeleton ((out / "skeleton.json").string ());
+  const Skeleton truth = io::readSkeleton ((frames / "ground_truth.json").string ());
+  ASSERT_EQ (estimate.frameCount (), 24);
+  EXPECT_EQ (io::readSkeleton ((out / "measured_skeleton.json").string ()).jointCount (), estimate.jointCount ());
+  const double s = *truth.bbox_diagonal;
+  // Every bone keeps one length in every frame.
+  for (const SkeletonBone& bone : estimate.bones)
+    for (int f = 0; f < estimate.frameCount (); ++f)
+      EXPECT_NEAR ((*estimate.positions[f][bone.child] - *estimate.positions[f][bone.parent]).norm (), bone.length, 1e-6 * s);
+  // Every leaf Step II tracked through the interval is a tip of the tree, near a true tip (a
+  // human has five; Step II's tracking can lose one in fast motion, see doc/kinematics.md).
+  int tips = 0;
+  for (int j = 0; j < estimate.jointCount (); ++j)
+  {
+    if (estimate.degree (j) != 1 || estimate.joints[j].name.rfind ("leaf_", 0) != 0)
+      continue;
+    ++tips;
+    double nearest = std::numeric_limits<double>::infinity ();
+    for (int g = 0; g < truth.jointCount (); ++g)
+      if (truth.degree (g) == 1)
+        nearest = std::min (nearest, (*estimate.positions[0][j] - *truth.positions[0][g]).norm ());
+    EXPECT_LT (nearest, 0.05 * s) << estimate.joints[j].name;
+  }
+  const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((out / "report.json").string ()));
+  EXPECT_EQ (tips, report["alignment"]["intervals"][0]["leaf_count"].get<int> ());
+  EXPECT_LE (tips, 5);
+  EXPECT_EQ (report["skeleton"]["joints"].get<int> (), estimate.jointCount ());
+  EXPECT_TRUE (report["timings"].contains ("kinematics"));
+  io::MeshAttributes attributes;
+  io::loadMesh ((out / "labels" / "interval_00.ply").string (), &attributes);
+  EXPECT_TRUE (std::all_of (attributes.labels.begin (), attributes.labels.end (), [] (int l) { return l >= 0; }));
+}
+
+TEST_F (KinematicEstimate, StoppingBeforeTheSkeletonWritesNoSkeleton)
+{
+  const fs::path frames = makeFrames ();
+  const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " --stop-after alignment");
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  EXPECT_FALSE (fs::exists (dir_ / "out" / "skeleton.json"));
+  EXPECT_TRUE (fs::exists (dir_ / "out" / "report.json"));
 }
 
 TEST_F (KinematicEstimate, ARunRemovesTheResultsOfAnEarlierRun)

@@ -52,6 +52,9 @@ struct LocalJoint
   std::vector<Eigen::Vector3d> positions;
   /** The joint of the whole sequence it was identified with. */
   int global = -1;
+  /** For a tip, its cone's track (KinematicCone::track, shared by the matched cones of one
+    * extremity across intervals); -1 otherwise. */
+  int track = -1;
 };
 
 /** Section 6.3.1: one interval's joints and candidate bones. */
@@ -219,7 +222,7 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     std::vector<Eigen::Vector3d> centroids = centroidTrack (interval, joint_vertices[j]);
     if (rigid_neighbours[j].size () < 2)
     {
-      partial.joints.push_back ({false, std::move (centroids), -1});
+      partial.joints.push_back ({false, std::move (centroids), -1, -1});
       continue;
     }
     std::vector<std::vector<RigidMotion>> motions;
@@ -258,6 +261,7 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
       continue;
     LocalJoint tip;
     tip.tip = true;
+    tip.track = cone.track;
     for (int f = 0; f < interval.frames.size (); ++f)
       tip.positions.push_back (interval.frames[f].vertex (cone.leaf_vertex));
     partial.bones.emplace_back (nearest, static_cast<int> (partial.joints.size ()));
@@ -270,15 +274,17 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
 struct GlobalJoint
 {
   bool tip = false;
+  int track = -1;
   /** The last frame it was measured in, and where. */
   int last_frame = -1;
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero ();
 };
 
 /** Section 6.3.2's integration across intervals: each joint of \a partial (interval starting
-  * at \a begin) is identified with the joint of the earlier intervals whose last known position
-  * is nearest to it at the interval's first frame, within \a radius and of the same kind (tip or
-  * not), each at most once; the others become new joints. Fills LocalJoint::global. */
+  * at \a begin) is identified with a joint of the earlier intervals: a tip with the tip of its
+  * cone's track, any other joint with the joint whose last known position is nearest to it at
+  * the interval's first frame, within \a radius and of the same kind, each at most once; the
+  * others become new joints. Fills LocalJoint::global. */
 void
 identifyJoints (PartialStructure& partial, int begin, double radius, std::vector<GlobalJoint>& global)
 {
@@ -287,10 +293,19 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
     double distance;
     int local, global;
   };
+  // A tip is the tip of its cone's track: Step III.i matched the cones across the boundary.
+  std::vector<bool> taken (global.size (), false);
+  for (LocalJoint& joint : partial.joints)
+    for (std::size_t g = 0; g < global.size () && joint.track >= 0; ++g)
+      if (global[g].tip && global[g].track == joint.track && !taken[g])
+      {
+        joint.global = static_cast<int> (g);
+        taken[g] = true;
+      }
   std::vector<Candidate> candidates;
   for (std::size_t l = 0; l < partial.joints.size (); ++l)
     for (std::size_t g = 0; g < global.size (); ++g)
-      if (global[g].tip == partial.joints[l].tip && global[g].last_frame < begin)
+      if (global[g].tip == partial.joints[l].tip && global[g].last_frame < begin && partial.joints[l].global < 0)
       {
         const double d = (global[g].last_position - partial.joints[l].positions.front ()).norm ();
         if (d <= radius)
@@ -298,7 +313,6 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
       }
   std::sort (candidates.begin (), candidates.end (),
              [] (const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
-  std::vector<bool> taken (global.size (), false);
   for (const Candidate& c : candidates)
     if (partial.joints[c.local].global < 0 && !taken[c.global])
     {
@@ -310,7 +324,7 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
     if (joint.global < 0)
     {
       joint.global = static_cast<int> (global.size ());
-      global.push_back ({joint.tip, -1, Eigen::Vector3d::Zero ()});
+      global.push_back ({joint.tip, joint.track, -1, Eigen::Vector3d::Zero ()});
     }
     global[joint.global].last_frame = begin + static_cast<int> (joint.positions.size ()) - 1;
     global[joint.global].last_position = joint.positions.back ();
