@@ -1,3 +1,5 @@
+#include "disjoint_sets.h"
+
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/kinematics/joint_tree.h>
 
@@ -8,38 +10,8 @@
 
 namespace pcl {
 namespace kinematics {
-namespace {
 
-/** Union-find over joints, for Kruskal. */
-class DisjointSets
-{
-public:
-  explicit DisjointSets (int count) : parent_ (count) { std::iota (parent_.begin (), parent_.end (), 0); }
-
-  int
-  find (int x)
-  {
-    while (parent_[x] != x)
-      x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-
-  bool
-  unite (int a, int b)
-  {
-    a = find (a);
-    b = find (b);
-    if (a == b)
-      return false;
-    parent_[b] = a;
-    return true;
-  }
-
-private:
-  std::vector<int> parent_;
-};
-
-}  // namespace
+using detail::DisjointSets;
 
 double
 lengthVariation (const JointTracks& tracks, int a, int b)

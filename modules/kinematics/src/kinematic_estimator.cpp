@@ -1,5 +1,7 @@
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
 
+#include "disjoint_sets.h"
+
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
@@ -20,29 +22,7 @@ namespace pcl {
 namespace kinematics {
 namespace {
 
-/** Union-find over small index sets. */
-class DisjointSets
-{
-public:
-  explicit DisjointSets (int count) : parent_ (static_cast<std::size_t> (count))
-  {
-    std::iota (parent_.begin (), parent_.end (), 0);
-  }
-
-  int
-  find (int x)
-  {
-    while (parent_[x] != x)
-      x = parent_[x] = parent_[parent_[x]];
-    return x;
-  }
-
-  void
-  unite (int a, int b) { parent_[find (b)] = find (a); }
-
-private:
-  std::vector<int> parent_;
-};
+using detail::DisjointSets;
 
 /** A joint of one interval (section 6.3.1): a non-rigid area, or a tip. */
 struct LocalJoint
