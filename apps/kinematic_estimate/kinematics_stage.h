@@ -17,8 +17,9 @@ namespace apps {
 /** \brief The settings of Step III that kinematic_estimate exposes. */
 struct KinematicsStageOptions
 {
-  /** \brief The merge threshold theta_r as a number, or "auto" (sweep, paper's criterion). */
-  std::string theta_r = "1.2";
+  /** \brief The merge threshold theta_r as a number (paper: 1.2), or "auto" (sweep, the
+    * paper's criterion). */
+  std::string theta_r = "auto";  // as recommendedConeSettings ()
   /** \brief Annulus width as a fraction of the largest leaf distance (paper: 1/25). */
   double annulus_width = recommendedConeSettings ().getAnnulusWidthFraction ();
   /** \brief Rigid motions compare frames t and t + frame_step (paper: 1). */

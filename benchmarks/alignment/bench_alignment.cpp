@@ -566,7 +566,7 @@ stageCase ()
 
 /** Step II per frame, wall time: GeodesicAligner::align over one 9-frame interval, divided by 9.
   * First argument 0: Step I's mu reused (as the paper and kinematic_estimate do), 1: mu
-  * computed here too; second: the closest-point rounds (default 4); third: threads (the two
+  * computed here too; second: the closest-point rounds (default 16); third: threads (the two
   * chains either side of the reference run in parallel with 2). */
 void
 BM_GeodesicAlignerPerFrame (benchmark::State& state)
@@ -600,11 +600,11 @@ BM_GeodesicAlignerPerFrame (benchmark::State& state)
                   " threads");
 }
 BENCHMARK (BM_GeodesicAlignerPerFrame)
-    ->Args ({0, 4, 1})
-    ->Args ({0, 4, 2})
+    ->Args ({0, 16, 1})
+    ->Args ({0, 16, 2})
     ->Args ({0, 0, 1})
-    ->Args ({0, 2, 2})
-    ->Args ({1, 4, 2})
+    ->Args ({0, 4, 2})
+    ->Args ({1, 16, 2})
     ->Unit (benchmark::kMillisecond)
     ->UseRealTime ()
     ->Iterations (2);

@@ -219,26 +219,29 @@ TEST (TrackLeaves, MutualNearestWithAgreeingNormals)
 
 /** Issue 4, first bar: a fixed-connectivity sequence (so the true correspondence is known)
   * with every frame re-triangulated independently. The error of a reference vertex is the
-  * distance from its deformed position to where its point of the surface really went.
+  * distance from its deformed position to where its point of the surface really went; one
+  * error per reference vertex and frame, in fractions of the diagonal. The interval is the
+  * first \a used of \a generated frames.
   */
-class RetriangulatedCorrespondence : public ::testing::TestWithParam<std::pair<std::string, int>>
-{};
-
-TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
+std::vector<double>
+retriangulatedCorrespondenceErrors (const std::string& preset, int seed, int generated, int used)
 {
-  const auto [preset, seed] = GetParam ();
-  const synthetic::SyntheticSequence truth = generate (preset, static_cast<std::uint64_t> (seed), true);
+  const synthetic::SyntheticSequence truth = generate (preset, static_cast<std::uint64_t> (seed), true, 0.0, generated);
   std::mt19937 rng (static_cast<unsigned> (seed));
   std::vector<test::Retriangulated> frames;
   auto input = std::make_shared<MeshSequence> ();
-  for (int f = 0; f < kWindow; ++f)
+  for (int f = 0; f < used; ++f)
   {
     frames.push_back (test::retriangulate (truth.frames[f], rng));
     input->addFrame (frames.back ().mesh);
   }
-  ASSERT_FALSE (input->sharesConnectivity ());
+  EXPECT_FALSE (input->sharesConnectivity ());
   const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (input);
-  ASSERT_EQ (aligned.size (), 1u);
+  if (aligned.size () != 1u)
+  {
+    ADD_FAILURE () << aligned.size () << " intervals instead of one";
+    return {1.0};
+  }
   const AlignedInterval& result = aligned[0];
   EXPECT_TRUE (result.deformed);
   EXPECT_EQ (result.leaves.size (), tipJoints (truth.ground_truth).size ());
@@ -246,32 +249,46 @@ TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
   const double diagonal = truth.frames[0].boundingBoxDiagonal ();
   const test::Retriangulated& reference = frames[result.reference_frame];
   std::vector<double> errors;
-  for (int f = 0; f < kWindow; ++f)
-  {
-    const TriangleMesh& skinned = truth.frames[f];
+  for (int f = 0; f < used; ++f)
     for (int v = 0; v < reference.mesh.vertexCount (); ++v)
     {
-      const Eigen::Vector3d where = test::truePosition (reference, v, skinned);
+      const Eigen::Vector3d where = test::truePosition (reference, v, truth.frames[f]);
       errors.push_back ((result.frames[f].vertex (v) - where).norm () / diagonal);
     }
-    if (std::getenv ("PCL_KINEMATICS_TEST_VERBOSE"))
-    {
-      std::vector<double> frame_errors (errors.end () - reference.mesh.vertexCount (), errors.end ());
-      std::printf ("[ details  ] frame %d: mean %.3f%% median %.3f%%\n", f, 100.0 * mean (frame_errors),
-                   100.0 * percentile (frame_errors, 0.5));
-    }
-  }
-  std::printf ("[ figures  ] %s seed %d: correspondence error mean %.3f%% median %.3f%% p90 %.3f%% of the diagonal; "
-               "mean residual %.3f%%\n",
-               preset.c_str (), seed, 100.0 * mean (errors), 100.0 * percentile (errors, 0.5),
+  std::printf ("[ figures  ] %s seed %d, %d of %d frames: correspondence error mean %.3f%% median %.3f%% p90 %.3f%% "
+               "of the diagonal; mean residual %.3f%%\n",
+               preset.c_str (), seed, used, generated, 100.0 * mean (errors), 100.0 * percentile (errors, 0.5),
                100.0 * percentile (errors, 0.9), 100.0 * mean (result.residuals) / diagonal);
+  return errors;
+}
+
+class RetriangulatedCorrespondence : public ::testing::TestWithParam<std::pair<std::string, int>>
+{};
+
+/** The issue's bars on kWindow frames of a kFrames motion. */
+TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentMedianUnderHalf)
+{
+  const auto [preset, seed] = GetParam ();
+  const std::vector<double> errors = retriangulatedCorrespondenceErrors (preset, seed, kFrames, kWindow);
   EXPECT_LE (mean (errors), 0.01);
   EXPECT_LE (percentile (errors, 0.5), 0.005);
 }
 
+/** A whole 40-frame sweep, as long as the end-to-end tests' sequences: the poses far from
+  * the reference count too. Nearest coordinates alone let the human's torso slide round by
+  * 4-5% of the diagonal there (mean error 2%); the mean bar must hold all the same.
+  */
+TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentOverAWholeSweep)
+{
+  const auto [preset, seed] = GetParam ();
+  const std::vector<double> errors = retriangulatedCorrespondenceErrors (preset, seed + 10, 40, 40);
+  EXPECT_LE (mean (errors), 0.01);
+}
+
 INSTANTIATE_TEST_SUITE_P (Bodies, RetriangulatedCorrespondence,
-                          ::testing::Values (std::make_pair (std::string ("human"), 212),
-                                             std::make_pair (std::string ("quadruped"), 213)));
+                          ::testing::Values (std::make_pair (std::string ("human"), 232),
+                                             std::make_pair (std::string ("quadruped"), 233),
+                                             std::make_pair (std::string ("octopus"), 234)));
 
 /** Issue 4, second bar: varying connectivity, the deformed reference against each frame's own
   * surface, measured independently of the aligner's own residual.

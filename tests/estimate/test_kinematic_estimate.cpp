@@ -95,7 +95,10 @@ TEST_F (KinematicEstimate, ConesStageWritesLabelledReferenceMeshesAndTheConeList
   const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " --stop-after cones");
   ASSERT_EQ (run.exit_code, 0) << run.err;
   const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((dir_ / "out" / "report.json").string ()));
-  EXPECT_DOUBLE_EQ (report["theta_r"].get<double> (), 1.2);
+  // theta_r = auto by default: the value the sweep chose, inside the swept range.
+  EXPECT_TRUE (report["theta_r_automatic"].get<bool> ());
+  EXPECT_GE (report["theta_r"].get<double> (), 1.0);
+  EXPECT_LE (report["theta_r"].get<double> (), 2.0);
   ASSERT_EQ (report["cones"].size (), report["intervals"].size ());
   const auto& first = report["cones"][0];
   ASSERT_FALSE (first["cones"].empty ());  // a snake has two tips

@@ -61,6 +61,23 @@ GeodesicAligner::setRefinementIterations (int iterations)
 }
 
 void
+GeodesicAligner::setMatchCandidates (int candidates)
+{
+  if (candidates < 1)
+    throw KinematicsException ("GeodesicAligner: at least one match candidate per vertex is needed, not " +
+                               std::to_string (candidates));
+  match_candidates_ = candidates;
+}
+
+void
+GeodesicAligner::setGuessWeight (double weight)
+{
+  if (!(weight >= 0.0) || !std::isfinite (weight))
+    throw KinematicsException ("GeodesicAligner: the guess weight must be non-negative and finite");
+  guess_weight_ = weight;
+}
+
+void
 GeodesicAligner::setThreads (int threads)
 {
   if (threads < 0)
@@ -322,6 +339,42 @@ displacementDisagreement (const MeshTopology& topology, const TriangleMesh& targ
   return disagreement;
 }
 
+/** Eq. (5) made robust to ambiguous coordinates. A torso's front and back, or the points of a
+  * limb's cross-section, lie at almost the same distances from every leaf, so the nearest
+  * coordinates alone let the match slide round the body from frame to frame. Of the \a k
+  * targets of nearest coordinates, the one taken minimises its squared coordinate distance
+  * per leaf plus \a guess_weight times its squared distance from the vertex's guess (its
+  * position in the neighbouring frame, which moved little). */
+void
+matchNearGuess (GeodesicCorrespondence& correspondence, int k, double guess_weight, const TriangleMesh& target,
+                const Vertices& guess, Eigen::VectorXi& match, Eigen::VectorXd& distance)
+{
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> candidates;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;
+  correspondence.determineCandidates (k, candidates, distances);
+  const double per_leaf = 1.0 / static_cast<double> (correspondence.getInputSource ().cols ());
+  const Eigen::Index n = candidates.rows ();
+  match.resize (n);
+  distance.resize (n);
+  for (Eigen::Index v = 0; v < n; ++v)
+  {
+    Eigen::Index best = 0;
+    double best_cost = std::numeric_limits<double>::infinity ();
+    for (Eigen::Index j = 0; j < candidates.cols (); ++j)
+    {
+      const double gap = (target.vertices ().row (candidates (v, j)) - guess.row (v)).squaredNorm ();
+      const double cost = per_leaf * distances (v, j) * distances (v, j) + guess_weight * gap;
+      if (cost < best_cost)
+      {
+        best_cost = cost;
+        best = j;
+      }
+    }
+    match[v] = candidates (v, best);
+    distance[v] = distances (v, best);
+  }
+}
+
 }  // namespace
 
 void
@@ -418,7 +471,13 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
     SurfaceProjection projection;
     for (int t = r + step; t >= 0 && t < size; t += step)
     {
-      const Vertices& guess = positions[t - step];
+      // The guess: the neighbouring frame's result, moved on by its own motion from the frame
+      // before it where that one is on this chain (3D video moves smoothly, so a fast limb's
+      // guess does not lag a whole frame behind).
+      Vertices guess = positions[t - step];
+      const int before = t - 2 * step;
+      if ((before - r) * step >= 0)  // between the reference and t
+        guess += positions[t - step] - positions[before];
       const TriangleMesh& target = sequence[interval.begin + t];
       projection.setInputMesh (target);
       Vertices closest;
@@ -435,7 +494,10 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         Eigen::VectorXi match;
         Eigen::VectorXd distance;
         // Eqs. (5)-(6), through GeodesicCorrespondence.
-        correspondence.determineCorrespondences (match, distance);
+        if (match_candidates_ > 1)
+          matchNearGuess (correspondence, match_candidates_, guess_weight_, target, guess, match, distance);
+        else
+          correspondence.determineCorrespondences (match, distance);
         const std::vector<double> displacement = displacementDisagreement (reference.topology (), target, match, guess);
         const double distance_limit =
             rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);

@@ -5,7 +5,9 @@
 #include <flann/algorithms/kdtree_single_index.h>
 #include <flann/util/result_set.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <string>
 #include <utility>
 
@@ -108,16 +110,52 @@ GeodesicCorrespondence::checkInputs () const
         + " (the leaf counts must agree)");
 }
 
-void
-GeodesicCorrespondence::determineCorrespondences (Eigen::VectorXi& indices,
-                                                  Eigen::VectorXd& distances, double max_distance)
+const GeodesicCorrespondence::Tree&
+GeodesicCorrespondence::targetTree ()
 {
-  checkInputs ();
   if (!target_tree_)
   {
     target_tree_ = std::make_unique<Tree> (target_, max_leaf_size_);
     ++target_tree_builds_;
   }
+  return *target_tree_;
+}
+
+void
+GeodesicCorrespondence::determineCandidates (int k,
+                                             Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& indices,
+                                             Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& distances)
+{
+  if (k < 1)
+    throw KinematicsException ("GeodesicCorrespondence: at least one candidate per vertex is needed, not " +
+                               std::to_string (k));
+  checkInputs ();
+  const Tree& tree = targetTree ();
+  const Eigen::Index n = source_.rows ();
+  const int count = static_cast<int> (std::min<Eigen::Index> (k, target_.rows ()));
+  indices.resize (n, count);
+  distances.resize (n, count);
+  std::vector<std::size_t> found (static_cast<std::size_t> (count));
+  flann::KNNResultSet<double> result (static_cast<std::size_t> (count));  // sorted, nearest first
+  for (Eigen::Index s = 0; s < n; ++s)
+  {
+    result.clear ();
+    tree.index.findNeighbors (result, source_.row (s).data (), tree.params);
+    result.copy (found.data (), distances.row (s).data (), count, true);
+    for (int j = 0; j < count; ++j)
+    {
+      indices (s, j) = static_cast<int> (found[j]);
+      distances (s, j) = std::sqrt (distances (s, j));
+    }
+  }
+}
+
+void
+GeodesicCorrespondence::determineCorrespondences (Eigen::VectorXi& indices,
+                                                  Eigen::VectorXd& distances, double max_distance)
+{
+  checkInputs ();
+  const Tree& tree = targetTree ();
   const Eigen::Index n = source_.rows ();
   indices.resize (n);
   distances.resize (n);
@@ -127,7 +165,7 @@ GeodesicCorrespondence::determineCorrespondences (Eigen::VectorXi& indices,
     // Eq. (5): the target vertex of nearest geodesic coordinates; eq. (6) is its distance.
     int match = -1;
     double squared = 0.0;
-    target_tree_->nearest (source_.row (s).data (), result, match, squared);
+    tree.nearest (source_.row (s).data (), result, match, squared);
     distances[s] = std::sqrt (squared);
     indices[s] = distances[s] <= max_distance ? match : -1;
   }

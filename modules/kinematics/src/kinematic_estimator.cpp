@@ -416,6 +416,7 @@ recommendedConeSettings ()
   cones.setCompareWithReference (true);
   cones.setNoiseFloor (1e-3);
   cones.setSymmetricSeedTest (true);
+  cones.setAutoMergeThreshold (true);
   return cones;
 }
 

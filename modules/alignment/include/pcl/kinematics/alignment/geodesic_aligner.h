@@ -29,7 +29,13 @@ namespace kinematics {
   *
   * What makes the result accurate, beyond the paper:
   * - frames are deformed outward from the reference, each starting from its neighbour's
-  *   result (the frame rate is high, section 5.1);
+  *   result moved on by that frame's own motion (the frame rate is high, section 5.1, and
+  *   motion smooth: a fast limb's guess does not lag a frame behind);
+  * - the match of eq. (5) takes, of the getMatchCandidates () targets of nearest geodesic
+  *   coordinates, the one that also lies near the vertex's position in the neighbouring frame
+  *   (getGuessWeight ()): the points of a torso's or a limb's cross-section lie at almost the
+  *   same distances from every leaf, and nearest coordinates alone let the surface twist and
+  *   slide round the body (on a 40-frame human sweep, 4-5% of the diagonal on the torso);
   * - each frame's coordinates are scaled so that its leaf-to-leaf distances sum to the
   *   reference's (the surface stretches a little where limbs bend);
   * - a match is rejected when its geodesic-coordinate distance exceeds
@@ -169,23 +175,23 @@ public:
   double
   getConstraintWeight () const { return constraint_weight_; }
 
-  /** \brief Closest-point refinement rounds after the geodesic one (default 4; 0: none).
+  /** \brief Closest-point refinement rounds after the geodesic one (default 16; 0: none).
     * \throws KinematicsException when negative.
     */
   void
   setRefinementRounds (int rounds);
 
-  /** \brief Closest-point refinement rounds (default 4). */
+  /** \brief Closest-point refinement rounds (default 16). */
   int
   getRefinementRounds () const { return refinement_rounds_; }
 
-  /** \brief ARAP iterations of each refinement round (default 3).
+  /** \brief ARAP iterations of each refinement round (default 1).
     * \throws KinematicsException when below 1.
     */
   void
   setRefinementIterations (int iterations);
 
-  /** \brief ARAP iterations of each refinement round (default 3). */
+  /** \brief ARAP iterations of each refinement round (default 1). */
   int
   getRefinementIterations () const { return refinement_iterations_; }
 
@@ -198,6 +204,31 @@ public:
   /** \brief Rejection factor (default 3). */
   double
   getRejectionFactor () const { return rejection_factor_; }
+
+  /** \brief Candidates per reference vertex in the match of eq. (5) (default 64; 1: the
+    * paper's nearest geodesic coordinates alone). Of the candidates of nearest coordinates,
+    * the match minimises squared coordinate distance per leaf + getGuessWeight () x squared
+    * distance from the vertex's position in the neighbouring frame: coordinates fix where
+    * along the limbs a vertex lies, the small motion between frames fixes where round them
+    * (see the class description). \throws KinematicsException when below 1.
+    */
+  void
+  setMatchCandidates (int candidates);
+
+  /** \brief Candidates per reference vertex (default 64). */
+  int
+  getMatchCandidates () const { return match_candidates_; }
+
+  /** \brief Weight of the distance from the neighbouring frame's position among the match
+    * candidates (default 1; 0: nearest coordinates among them, as the paper).
+    * \throws KinematicsException when negative or not finite.
+    */
+  void
+  setGuessWeight (double weight);
+
+  /** \brief Weight of the distance from the neighbouring frame's position (default 1). */
+  double
+  getGuessWeight () const { return guess_weight_; }
 
   /** \brief Threads (default 0: all hardware threads; 1: none besides the caller). The two
     * chains of frames on either side of the reference run in parallel, and so do the frames'
@@ -244,9 +275,11 @@ private:
   double tracking_ratio_ = 0.25;
   int arap_iterations_ = 10;
   double constraint_weight_ = 0.03;
-  int refinement_rounds_ = 4;
-  int refinement_iterations_ = 3;
+  int refinement_rounds_ = 16;
+  int refinement_iterations_ = 1;
   double rejection_factor_ = 3.0;
+  int match_candidates_ = 64;
+  double guess_weight_ = 1.0;
   int threads_ = 0;
   ProgressCallback progress_;
   std::vector<int> leaf_counts_;

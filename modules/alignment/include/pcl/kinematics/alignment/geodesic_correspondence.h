@@ -107,6 +107,18 @@ public:
                                            double max_distance
                                            = std::numeric_limits<double>::infinity ());
 
+  /** \brief The \a k target rows nearest to each source row, nearest first: the candidates
+    * among which a caller can choose by other evidence where geodesic coordinates are
+    * ambiguous (a torso's front and back lie at almost the same distances from every leaf).
+    * \param[in] k candidates per source row (fewer when the target has fewer rows)
+    * \param[out] indices source rows x min(k, target rows), row-major
+    * \param[out] distances the distances of eq. (6) to those candidates
+    * \throws KinematicsException as determineCorrespondences(), or when \a k < 1.
+    */
+  void
+  determineCandidates (int k, Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& indices,
+                       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& distances);
+
   /** \brief Number of k-d trees built over target rows so far (one per setInputTarget()
     * that was searched, however many searches followed).
     */
@@ -118,6 +130,10 @@ private:
 
   void
   checkInputs () const;
+
+  /** The tree over the target rows, built on first use after setInputTarget(). */
+  const Tree&
+  targetTree ();
 
   GeodesicCoordinates source_;
   GeodesicCoordinates target_;

@@ -14,8 +14,9 @@ namespace kinematics {
 
 /** \brief Step III.i settings that do better than the paper's on every body measured
   * (doc/kinematics.md): annuli of 1/40 of the leaf's extent, every frame compared with the
-  * interval's reference frame, a noise floor of 1e-3 of the diagonal and the two-way seed test;
-  * theta_r stays 1.2. kinematic_estimate uses them by default.
+  * interval's reference frame, a noise floor of 1e-3 of the diagonal, the two-way seed test,
+  * and theta_r = auto (the paper's own criterion, Fig. 11: most clustered sub-surfaces).
+  * kinematic_estimate uses them by default.
   */
 KinematicConeEstimator
 recommendedConeSettings ();
