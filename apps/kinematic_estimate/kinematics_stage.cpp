@@ -207,9 +207,11 @@ runSkeletonStage (const std::vector<AlignedInterval>& aligned, const KinematicsS
   report.beginStage ("kinematics");
   KinematicEstimator estimator;
   estimator.setConeEstimator (configureCones (options));
+  estimator.setMinimumBend (options.minimum_bend);
   estimator.setInputIntervals (aligned);
   estimator.setProgressCallback (progress);
   KinematicStructure structure;
+  report.json ()["parameters"]["skeleton"] = {{"minimum_bend", options.minimum_bend}};
   estimator.estimate (structure);
   structure.skeleton.source = source;
 

@@ -30,6 +30,8 @@ struct KinematicsStageOptions
   double noise_floor = recommendedConeSettings ().getNoiseFloor ();
   /** \brief Whether a lone seed annulus is also tested backwards. */
   bool symmetric_seed = recommendedConeSettings ().getSymmetricSeedTest ();
+  /** \brief Joints that bend less than this over an interval are dropped, degrees. */
+  double minimum_bend = KinematicEstimator::kDefaultMinimumBend;
 };
 
 /** \brief theta_r from its option text: a positive number, or empty for "auto".

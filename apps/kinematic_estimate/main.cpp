@@ -431,5 +431,11 @@ main (int argc, char** argv)
                   "Also test the annulus after a lone non-rigid annulus backwards (beyond the paper)")
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--min-bend", options.cones.minimum_bend,
+                  "Joints whose neighbouring rigid areas turn against each other by less than this over an "
+                  "interval are dropped there, degrees (0: keep every joint)")
+      ->check (CLI::Range (0.0, 179.0))
+      ->capture_default_str ()
+      ->group (step3);
   return apps::runApp (app, argc, argv, [&] { return run (options); });
 }

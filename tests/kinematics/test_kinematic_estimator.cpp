@@ -143,6 +143,38 @@ INSTANTIATE_TEST_SUITE_P (Bodies, ScoredStructure,
                                              Body{"octopus", 423, 0.75, 1.5}),
                           [] (const auto& info) { return std::string (info.param.preset); });
 
+// A joint whose two sides hardly turn against each other is no joint: raising the minimum
+// bend drops joints, and their areas become rigid instead of vanishing.
+TEST (KinematicEstimator, JointsThatBendLessThanTheMinimumAreDropped)
+{
+  const Scenario s = makeScenario ("human", 441, 0.0);
+  const auto structureWith = [&] (double min_bend) {
+    KinematicEstimator estimator;
+    estimator.setConeEstimator (recommendedConeSettings ());
+    estimator.setMinimumBend (min_bend);
+    estimator.setInputIntervals (std::vector<AlignedInterval::ConstPtr>{s.interval});
+    KinematicStructure structure;
+    estimator.estimate (structure);
+    return structure;
+  };
+  const auto interiorJoints = [] (const KinematicStructure& structure) {
+    return std::count (structure.is_tip.begin (), structure.is_tip.end (), false);
+  };
+  const auto nonRigidAreas = [] (const KinematicStructure& structure) {
+    const auto& areas = structure.segmentations.front ().areas;
+    return std::count_if (areas.begin (), areas.end (), [] (const SurfaceArea& a) { return a.kind == AreaKind::NonRigid; });
+  };
+  const KinematicStructure all = structureWith (0.0);
+  const KinematicStructure stiff = structureWith (40.0);
+  EXPECT_LT (interiorJoints (stiff), interiorJoints (all));
+  EXPECT_LT (nonRigidAreas (stiff), nonRigidAreas (all));
+  // Same areas, some of them relabelled rigid; every vertex still labelled.
+  ASSERT_EQ (stiff.segmentations.front ().areas.size (), all.segmentations.front ().areas.size ());
+  EXPECT_EQ (stiff.segmentations.front ().labels, all.segmentations.front ().labels);
+  EXPECT_NO_THROW (stiff.skeleton.validate ());
+  EXPECT_THROW (structureWith (-1.0), KinematicsException);
+}
+
 TEST (KinematicEstimator, RejectsBadInputSayingWhatIsWrong)
 {
   KinematicEstimator estimator;

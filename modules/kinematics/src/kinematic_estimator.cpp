@@ -8,6 +8,8 @@
 #include <pcl/kinematics/kinematics/joint_tree.h>
 #include <pcl/kinematics/kinematics/kinematic_cylinders.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -35,6 +37,9 @@ struct LocalJoint
   /** For a tip, its cone's track (KinematicCone::track, shared by the matched cones of one
     * extremity across intervals); -1 otherwise. */
   int track = -1;
+  /** How far its neighbouring rigid areas turn against each other over the interval
+    * (bendAngle); infinity where there are fewer than two. */
+  double bend = std::numeric_limits<double>::infinity ();
 };
 
 /** Section 6.3.1: one interval's joints and candidate bones. */
@@ -117,13 +122,90 @@ areaMotions (const AlignedInterval& interval, const std::vector<int>& vertices)
   return motions;
 }
 
+/** How far rigid areas turn against each other: over pairs of \a parts, the 90th percentile
+  * over frames of the angle of one's rotation relative to the other's (radians). A percentile,
+  * not the largest, so that one badly aligned frame does not make a joint. */
+double
+bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
+{
+  double bend = 0.0;
+  std::vector<double> angles;
+  for (std::size_t p = 0; p < parts.size (); ++p)
+    for (std::size_t q = p + 1; q < parts.size (); ++q)
+    {
+      angles.clear ();
+      for (std::size_t f = 0; f < parts[p].size () && f < parts[q].size (); ++f)
+        angles.push_back (Eigen::AngleAxisd (parts[p][f].rotation.transpose () * parts[q][f].rotation).angle ());
+      if (angles.empty ())
+        continue;
+      const auto at = angles.begin () + static_cast<std::ptrdiff_t> (0.9 * static_cast<double> (angles.size () - 1));
+      std::nth_element (angles.begin (), at, angles.end ());
+      bend = std::max (bend, *at);
+    }
+  return bend;
+}
+
+/** Removes the joints of \a partial whose neighbouring rigid areas turn against each other by
+  * less than \a min_bend over the interval: such a non-rigid area is noise in the merge-error
+  * (a rigid segment does not bend), so its areas become rigid and its bones are contracted,
+  * each pair of its neighbours joined by a bone. */
+void
+removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
+                   std::vector<SurfaceArea>& areas, double min_bend)
+{
+  const int count = static_cast<int> (partial.joints.size ());
+  std::vector<std::set<int>> neighbours (static_cast<std::size_t> (count));
+  for (const auto& [a, b] : partial.bones)
+  {
+    neighbours[a].insert (b);
+    neighbours[b].insert (a);
+  }
+  std::vector<bool> stiff (static_cast<std::size_t> (count));
+  for (int j = 0; j < count; ++j)
+  {
+    stiff[j] = partial.joints[j].bend < min_bend;
+    if (!stiff[j])
+      continue;
+    for (int a : neighbours[j])
+      for (int b : neighbours[j])
+        if (a != b)
+          neighbours[a].insert (b);
+    for (int a : neighbours[j])
+      neighbours[a].erase (j);
+  }
+  std::vector<int> renumbered (static_cast<std::size_t> (count), -1);
+  PartialStructure kept;
+  std::vector<std::vector<int>> kept_vertices;
+  for (int j = 0; j < count; ++j)
+    if (!stiff[j])
+    {
+      renumbered[j] = static_cast<int> (kept.joints.size ());
+      kept.joints.push_back (std::move (partial.joints[j]));
+      kept_vertices.push_back (std::move (joint_vertices[j]));
+    }
+  for (int a = 0; a < count; ++a)
+    for (int b : neighbours[a])
+      if (a < b && !stiff[a] && !stiff[b])
+        kept.bones.emplace_back (renumbered[a], renumbered[b]);
+  for (SurfaceArea& area : areas)
+    if (area.joint >= 0 && stiff[area.joint])
+    {
+      area.kind = AreaKind::Rigid;
+      area.joint = -1;
+    }
+    else if (area.joint >= 0)
+      area.joint = renumbered[area.joint];
+  partial = std::move (kept);
+  joint_vertices = std::move (kept_vertices);
+}
+
 /** Section 6.3.1 on one interval: a joint per non-rigid area (areas of overlapping cones that
   * mostly coincide are one joint), a candidate bone between joints whose areas touch each other
   * or one rigid part (rigid areas that touch are one part), and a tip per cone whose leaf bone
   * goes to the joint geodesically nearest to the leaf (section 6.3.2's last step). */
 PartialStructure
 partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation,
-                  const IntervalCones& cones)
+                  const IntervalCones& cones, double min_bend)
 {
   const TriangleMesh& reference = referenceOf (interval);
   std::vector<SurfaceArea>& areas = segmentation.areas;
@@ -217,8 +299,11 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     LocalJoint joint;
     for (int f = 0; f < interval.frames.size (); ++f)
       joint.positions.push_back (pivotInFrame (motions, pivot, f));
+    joint.bend = bendAngle (motions);
     partial.joints.push_back (std::move (joint));
   }
+
+  removeStiffJoints (partial, joint_vertices, areas, min_bend);
 
   // Tips and their leaf bones.
   if (partial.joints.empty ())
@@ -436,6 +521,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     throw KinematicsException ("kinematic structure: the overlap fraction must be in [0, 1]");
   if (!(joint_match_distance_ >= 0.0) || !std::isfinite (joint_match_distance_))
     throw KinematicsException ("kinematic structure: the joint match distance must be non-negative");
+  if (!(minimum_bend_ >= 0.0 && minimum_bend_ < 180.0))
+    throw KinematicsException ("kinematic structure: the minimum bend must be in [0, 180) degrees");
   structure = KinematicStructure ();
 
   // Step III.i.
@@ -462,7 +549,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   {
     const AlignedInterval& interval = *intervals_[i];
     structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
-    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i]));
+    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i],
+                                          minimum_bend_ * M_PI / 180.0));
     if (partials.back ().joints.empty ())
       structure.warnings.push_back ("interval [" + std::to_string (interval.interval.begin) + ", "
                                     + std::to_string (interval.interval.end)

@@ -56,6 +56,8 @@ public:
   /** \brief Default fraction of a cone's rigid area inside other cones that makes it an
     * overlap (section 6.2.1). */
   static constexpr double kDefaultOverlapFraction = 0.2;
+  /** \brief Default smallest bend of a joint over an interval, degrees. */
+  static constexpr double kDefaultMinimumBend = 8.0;
 
   /** \brief An estimator with the paper's settings (see recommendedConeSettings () for
     * better ones). */
@@ -122,6 +124,19 @@ public:
   double
   getJointMatchDistance () const { return joint_match_distance_; }
 
+  /** \brief A joint whose neighbouring rigid areas turn against each other by less than this
+    * over an interval (90th percentile over its frames, degrees) is dropped there: its areas
+    * become rigid and its bones are contracted (default 8; 0: keep every joint). A merge-error
+    * cluster boundary inside a rigid segment is alignment noise, and a joint that bends less
+    * than a few degrees cannot be told from a rigid segment.
+    */
+  void
+  setMinimumBend (double degrees) { minimum_bend_ = degrees; }
+
+  /** \brief The minimum bend (degrees). */
+  double
+  getMinimumBend () const { return minimum_bend_; }
+
   /** \brief The bone-length optimisation's settings (smoothness, iterations); its input is
     * ignored.
     */
@@ -152,6 +167,7 @@ private:
   BoneLengthOptimizer bones_;
   double overlap_fraction_ = kDefaultOverlapFraction;
   double joint_match_distance_ = kDefaultJointMatchDistance;
+  double minimum_bend_ = kDefaultMinimumBend;
   ProgressCallback progress_;
 };
 
