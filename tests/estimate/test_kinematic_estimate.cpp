@@ -236,3 +236,20 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
   EXPECT_FALSE (fs::exists (dir_ / "out" / "report.json"));
   EXPECT_EQ (estimate ("--help").exit_code, 0);
 }
+
+// A short real capture (10 frames of a time-varying human) whose joints bend only a few
+// degrees: the run still goes to the end, with the five extremities as tips, and says that its
+// joints could not be told from noise by their bend.
+TEST_F (KinematicEstimate, ShortRealCaptureRunsToTheEndWithFiveTips)
+{
+  PCL_KINEMATICS_REQUIRE_DATA ("tvmc/mitch");
+  const fs::path out = dir_ / "mitch";
+  const auto run = estimate ("--input " + data_dir.string () + " --output " + out.string ());
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const Skeleton estimate = io::readSkeleton ((out / "skeleton.json").string ());
+  int tips = 0;
+  for (int j = 0; j < estimate.jointCount (); ++j)
+    tips += estimate.degree (j) == 1 ? 1 : 0;
+  EXPECT_EQ (tips, 5);
+  EXPECT_GT (estimate.jointCount (), tips);
+}

@@ -17,6 +17,7 @@
 #include <numeric>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 
@@ -47,6 +48,8 @@ struct PartialStructure
 {
   std::vector<LocalJoint> joints;
   std::vector<std::pair<int, int>> bones;
+  /** Every joint bent less than the minimum bend, and all were kept (removeStiffJoints). */
+  bool all_stiff = false;
 };
 
 const TriangleMesh&
@@ -145,15 +148,28 @@ bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
   return bend;
 }
 
+std::string
+formatDegrees (double degrees)
+{
+  std::ostringstream text;
+  text << degrees;
+  return text.str ();
+}
+
 /** Removes the joints of \a partial whose neighbouring rigid areas turn against each other by
   * less than \a min_bend over the interval: such a non-rigid area is noise in the merge-error
   * (a rigid segment does not bend), so its areas become rigid and its bones are contracted,
-  * each pair of its neighbours joined by a bone. */
+  * each pair of its neighbours joined by a bone. When every joint is that stiff the motion is
+  * too small to tell (a short capture), and all are kept (PartialStructure::all_stiff). */
 void
 removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
                    std::vector<SurfaceArea>& areas, double min_bend)
 {
   const int count = static_cast<int> (partial.joints.size ());
+  partial.all_stiff = count > 0 && std::all_of (partial.joints.begin (), partial.joints.end (),
+                                                [&] (const LocalJoint& j) { return j.bend < min_bend; });
+  if (partial.all_stiff)
+    return;
   std::vector<std::set<int>> neighbours (static_cast<std::size_t> (count));
   for (const auto& [a, b] : partial.bones)
   {
@@ -555,6 +571,11 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
       structure.warnings.push_back ("interval [" + std::to_string (interval.interval.begin) + ", "
                                     + std::to_string (interval.interval.end)
                                     + "]: no non-rigid area, so no joint is measured there");
+    if (partials.back ().all_stiff)
+      structure.warnings.push_back ("interval [" + std::to_string (interval.interval.begin) + ", "
+                                    + std::to_string (interval.interval.end) + "]: every joint bends less than "
+                                    + formatDegrees (minimum_bend_)
+                                    + " degrees (setMinimumBend); all are kept, though some may be noise");
     identifyJoints (partials.back (), interval.interval.begin, radius, global);
     reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
   }

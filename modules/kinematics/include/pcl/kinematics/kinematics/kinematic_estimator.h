@@ -128,7 +128,8 @@ public:
     * over an interval (90th percentile over its frames, degrees) is dropped there: its areas
     * become rigid and its bones are contracted (default 8; 0: keep every joint). A merge-error
     * cluster boundary inside a rigid segment is alignment noise, and a joint that bends less
-    * than a few degrees cannot be told from a rigid segment.
+    * than a few degrees cannot be told from a rigid segment. Where every joint of an interval
+    * bends less (a capture too short or too still), all are kept, with a warning.
     */
   void
   setMinimumBend (double degrees) { minimum_bend_ = degrees; }
