@@ -41,22 +41,23 @@ namespace kinematics {
   * - a match is rejected when its geodesic-coordinate distance exceeds
   *   getRejectionFactor () x the frame's median, or when its displacement from the starting
   *   guess disagrees with the median displacement of its 1-ring by more than
-  *   getRejectionFactor () x the median disagreement (a match that slid round a limb, whose
-  *   cross-section all lies at almost the same distances from the leaves; a fast limb moves as
-  *   a whole and keeps its matches); a rejected vertex is pulled to the closest point of the target surface instead
-  *   (every vertex keeps a constraint, so the factorisation is computed once per interval);
+  *   getRejectionFactor () x the median disagreement (a fast limb moves as a whole and keeps
+  *   its matches); a rejected vertex is pulled to the closest point of the target surface
+  *   instead (every vertex keeps a constraint, so the factorisation is computed once per
+  *   interval);
   * - getRefinementRounds () ICP-like rounds follow: the targets become the closest points of
   *   the target surface to the current result (SurfaceProjection::projectFrom, warm-started
-  *   from the previous round), and ARAP runs again from it;
+  *   from the previous round), and ARAP runs again from it; many short rounds (16 of one
+  *   iteration) do better than a few long ones at the same cost;
   * - lambda is small (0.03): the reference's rigidity averages the scatter of the matches.
   *
-  * Measured (tests/alignment, 16-frame windows of 60-frame generated motions, seeds not used
-  * for tuning): correspondence error after re-triangulation, mean 0.3-0.5% and median
-  * 0.25-0.3% of the bounding-box diagonal (human, quadruped); distance of the deformed
-  * reference to the target surface 0.07-0.18% at noise 0, about 0.4% at noise 0.005. Errors
-  * grow with the pose difference from the reference: over 30 frames of such a motion the
-  * human's median correspondence error is about 0.5-0.6%. Bodies with only two leaves (the
-  * snake) leave the rotation about the body's axis undetermined (mean error about 1%).
+  * Measured (tests/alignment, seeds not used for tuning): correspondence error after
+  * re-triangulation on 16-frame windows of 60-frame generated motions, mean 0.09-0.27% and
+  * median 0.07-0.19% of the bounding-box diagonal (human, quadruped, octopus); over whole
+  * 40-frame sweeps, mean 0.16-0.58% and median 0.13-0.49% (nearest coordinates alone: 2.0% and
+  * 1.1% on the human). Distance of the deformed reference to the target surface 0.06-0.10% at
+  * noise 0, about 0.35% at noise 0.005. Bodies with only two leaves (the snake) leave the
+  * rotation about the body's axis undetermined (mean error about 1%).
   *
   * An interval whose frames already share the reference's connectivity is passed through
   * unchanged (AlignedInterval::deformed false, residuals 0). Problems that still allow a
