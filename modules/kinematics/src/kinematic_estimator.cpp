@@ -148,6 +148,22 @@ bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
   return bend;
 }
 
+/** \a pivot, moved onto the smallest ball about \a centroid that holds the area's \a vertices
+  * (on \a reference) if it lies outside: a joint is inside the body, and a pivot fitted to
+  * parts that hardly turn (a capture that barely moves) can land anywhere along the poorly
+  * determined directions. */
+Eigen::Vector3d
+insideArea (const Eigen::Vector3d& pivot, const TriangleMesh& reference, const std::vector<int>& vertices,
+            const Eigen::Vector3d& centroid)
+{
+  double radius = 0.0;
+  for (int v : vertices)
+    radius = std::max (radius, (reference.vertex (v) - centroid).norm ());
+  const Eigen::Vector3d offset = pivot - centroid;
+  const double distance = offset.norm ();
+  return distance <= radius ? pivot : Eigen::Vector3d (centroid + offset * (radius / distance));
+}
+
 std::string
 formatDegrees (double degrees)
 {
@@ -311,7 +327,8 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
         found = area_motions.emplace (area, areaMotions (interval, areas[area].vertices)).first;
       motions.push_back (found->second);
     }
-    const Eigen::Vector3d pivot = fitJointPivot (motions, centroids[reference_index]);
+    const Eigen::Vector3d pivot = insideArea (fitJointPivot (motions, centroids[reference_index]),
+                                              referenceOf (interval), joint_vertices[j], centroids[reference_index]);
     LocalJoint joint;
     for (int f = 0; f < interval.frames.size (); ++f)
       joint.positions.push_back (pivotInFrame (motions, pivot, f));
