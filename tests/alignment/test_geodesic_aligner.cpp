@@ -3,6 +3,7 @@
 // sequences, distance to the target surface on varying-connectivity ones). The seeds here
 // were not used to choose any parameter.
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
+#include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/alignment/leaf_detection.h>
 #include <pcl/kinematics/alignment/surface_projection.h>
 #include <pcl/kinematics/common/exceptions.h>
@@ -69,13 +70,6 @@ tipJoints (const Skeleton& skeleton)
     if (skeleton.degree (j) == 1)
       tips.push_back (j);
   return tips;
-}
-
-double
-percentile (std::vector<double> values, double q)
-{
-  std::sort (values.begin (), values.end ());
-  return values[static_cast<std::size_t> (q * static_cast<double> (values.size () - 1))];
 }
 
 double

@@ -3,6 +3,7 @@
 #include "disjoint_sets.h"
 
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/joint_tree.h>
@@ -139,11 +140,7 @@ bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
       angles.clear ();
       for (std::size_t f = 0; f < parts[p].size () && f < parts[q].size (); ++f)
         angles.push_back (Eigen::AngleAxisd (parts[p][f].rotation.transpose () * parts[q][f].rotation).angle ());
-      if (angles.empty ())
-        continue;
-      const auto at = angles.begin () + static_cast<std::ptrdiff_t> (0.9 * static_cast<double> (angles.size () - 1));
-      std::nth_element (angles.begin (), at, angles.end ());
-      bend = std::max (bend, *at);
+      bend = std::max (bend, percentile (angles, 0.9));
     }
   return bend;
 }
@@ -584,14 +581,12 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
     partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i],
                                           minimum_bend_ * M_PI / 180.0));
+    const std::string name =
+        "interval [" + std::to_string (interval.interval.begin) + ", " + std::to_string (interval.interval.end) + "]";
     if (partials.back ().joints.empty ())
-      structure.warnings.push_back ("interval [" + std::to_string (interval.interval.begin) + ", "
-                                    + std::to_string (interval.interval.end)
-                                    + "]: no non-rigid area, so no joint is measured there");
+      structure.warnings.push_back (name + ": no non-rigid area, so no joint is measured there");
     if (partials.back ().all_stiff)
-      structure.warnings.push_back ("interval [" + std::to_string (interval.interval.begin) + ", "
-                                    + std::to_string (interval.interval.end) + "]: every joint bends less than "
-                                    + formatDegrees (minimum_bend_)
+      structure.warnings.push_back (name + ": every joint bends less than " + formatDegrees (minimum_bend_)
                                     + " degrees (setMinimumBend); all are kept, though some may be noise");
     identifyJoints (partials.back (), interval.interval.begin, radius, global);
     reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
