@@ -32,6 +32,8 @@ struct KinematicsStageOptions
   bool symmetric_seed = recommendedConeSettings ().getSymmetricSeedTest ();
   /** \brief Joints that bend less than this over an interval are dropped, degrees. */
   double minimum_bend = KinematicEstimator::kDefaultMinimumBend;
+  /** \brief Joints measured in fewer intervals than this are dropped (capped at the count). */
+  int minimum_intervals = KinematicEstimator ().getMinimumIntervalsSeen ();
 };
 
 /** \brief theta_r from its option text: a positive number, or empty for "auto".

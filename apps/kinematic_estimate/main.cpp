@@ -437,5 +437,11 @@ main (int argc, char** argv)
       ->check (CLI::Range (0.0, 179.0))
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--min-intervals", options.cones.minimum_intervals,
+                  "Joints (not tips) measured in fewer intervals than this are dropped, capped at the number of "
+                  "intervals (1: keep every joint)")
+      ->check (CLI::Range (1, 1000000))
+      ->capture_default_str ()
+      ->group (step3);
   return apps::runApp (app, argc, argv, [&] { return run (options); });
 }

@@ -175,6 +175,70 @@ TEST (KinematicEstimator, JointsThatBendLessThanTheMinimumAreDropped)
   EXPECT_THROW (structureWith (-1.0), KinematicsException);
 }
 
+/** Frames [begin, end] of \a whole as an interval of their own, referenced at its middle. */
+AlignedInterval::Ptr
+subInterval (const AlignedInterval& whole, int begin, int end)
+{
+  auto part = std::make_shared<AlignedInterval> ();
+  part->interval = Interval{begin, end};
+  part->reference_frame = (begin + end) / 2;
+  std::vector<TriangleMesh> frames;
+  for (int f = begin; f <= end; ++f)
+    frames.push_back (whole.frames[f]);
+  part->frames = MeshSequence (std::move (frames));
+  part->deformed = false;
+  for (const Leaf& leaf : whole.leaves)
+  {
+    Leaf cut;
+    cut.reference_vertex = leaf.track[part->reference_frame];
+    cut.track.assign (leaf.track.begin () + begin, leaf.track.begin () + end + 1);
+    part->leaves.push_back (cut);
+  }
+  return part;
+}
+
+// Over several intervals, a joint (not a tip) that only one interval measured is dropped:
+// every interior joint left has measured positions in at least two intervals, and keeping
+// every joint (minimum 1) gives at least as many.
+TEST (KinematicEstimator, JointsMeasuredInOneIntervalOnlyAreDropped)
+{
+  const Scenario s = makeScenario ("human", 442, 0.0, 36);
+  const std::vector<AlignedInterval::ConstPtr> thirds{subInterval (*s.interval, 0, 11), subInterval (*s.interval, 12, 23),
+                                                      subInterval (*s.interval, 24, 35)};
+  const auto structureWith = [&] (int min_seen) {
+    KinematicEstimator estimator;
+    estimator.setConeEstimator (recommendedConeSettings ());
+    estimator.setMinimumIntervalsSeen (min_seen);
+    estimator.setInputIntervals (thirds);
+    KinematicStructure structure;
+    estimator.estimate (structure);
+    return structure;
+  };
+  const KinematicStructure all = structureWith (1);
+  const KinematicStructure kept = structureWith (2);
+  const auto interior = [] (const KinematicStructure& structure) {
+    return std::count (structure.is_tip.begin (), structure.is_tip.end (), false);
+  };
+  EXPECT_GE (interior (all), interior (kept));
+  EXPECT_GT (interior (kept), 0);
+  for (int j = 0; j < kept.measured.jointCount (); ++j)
+  {
+    if (kept.is_tip[j])
+      continue;
+    int intervals = 0;
+    for (const AlignedInterval::ConstPtr& third : thirds)
+    {
+      bool measured = false;
+      for (int f = third->interval.begin; f <= third->interval.end; ++f)
+        measured = measured || kept.measured.positions[f][j].has_value ();
+      intervals += measured ? 1 : 0;
+    }
+    EXPECT_GE (intervals, 2) << kept.measured.joints[j].name;
+  }
+  EXPECT_NO_THROW (kept.skeleton.validate ());
+  EXPECT_THROW (structureWith (0), KinematicsException);
+}
+
 TEST (KinematicEstimator, RejectsBadInputSayingWhatIsWrong)
 {
   KinematicEstimator estimator;

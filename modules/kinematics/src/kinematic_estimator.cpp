@@ -169,31 +169,22 @@ formatDegrees (double degrees)
   return text.str ();
 }
 
-/** Removes the joints of \a partial whose neighbouring rigid areas turn against each other by
-  * less than \a min_bend over the interval: such a non-rigid area is noise in the merge-error
-  * (a rigid segment does not bend), so its areas become rigid and its bones are contracted,
-  * each pair of its neighbours joined by a bone. When every joint is that stiff the motion is
-  * too small to tell (a short capture), and all are kept (PartialStructure::all_stiff). */
-void
-removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
-                   std::vector<SurfaceArea>& areas, double min_bend)
+/** Removes the joints of \a partial marked in \a drop, contracting their bones: each pair of a
+  * dropped joint's neighbours is joined by a bone. Returns each old joint's new number (-1 for
+  * the dropped). */
+std::vector<int>
+contractJoints (PartialStructure& partial, const std::vector<bool>& drop)
 {
   const int count = static_cast<int> (partial.joints.size ());
-  partial.all_stiff = count > 0 && std::all_of (partial.joints.begin (), partial.joints.end (),
-                                                [&] (const LocalJoint& j) { return j.bend < min_bend; });
-  if (partial.all_stiff)
-    return;
   std::vector<std::set<int>> neighbours (static_cast<std::size_t> (count));
   for (const auto& [a, b] : partial.bones)
   {
     neighbours[a].insert (b);
     neighbours[b].insert (a);
   }
-  std::vector<bool> stiff (static_cast<std::size_t> (count));
   for (int j = 0; j < count; ++j)
   {
-    stiff[j] = partial.joints[j].bend < min_bend;
-    if (!stiff[j])
+    if (!drop[j])
       continue;
     for (int a : neighbours[j])
       for (int b : neighbours[j])
@@ -203,29 +194,50 @@ removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joi
       neighbours[a].erase (j);
   }
   std::vector<int> renumbered (static_cast<std::size_t> (count), -1);
-  PartialStructure kept;
-  std::vector<std::vector<int>> kept_vertices;
+  std::vector<LocalJoint> kept;
   for (int j = 0; j < count; ++j)
-    if (!stiff[j])
+    if (!drop[j])
     {
-      renumbered[j] = static_cast<int> (kept.joints.size ());
-      kept.joints.push_back (std::move (partial.joints[j]));
-      kept_vertices.push_back (std::move (joint_vertices[j]));
+      renumbered[j] = static_cast<int> (kept.size ());
+      kept.push_back (std::move (partial.joints[j]));
     }
+  partial.bones.clear ();
   for (int a = 0; a < count; ++a)
     for (int b : neighbours[a])
-      if (a < b && !stiff[a] && !stiff[b])
-        kept.bones.emplace_back (renumbered[a], renumbered[b]);
-  for (SurfaceArea& area : areas)
-    if (area.joint >= 0 && stiff[area.joint])
-    {
-      area.kind = AreaKind::Rigid;
-      area.joint = -1;
-    }
-    else if (area.joint >= 0)
-      area.joint = renumbered[area.joint];
-  partial = std::move (kept);
+      if (a < b && !drop[a] && !drop[b])
+        partial.bones.emplace_back (renumbered[a], renumbered[b]);
+  partial.joints = std::move (kept);
+  return renumbered;
+}
+
+/** Removes the joints of \a partial whose neighbouring rigid areas turn against each other by
+  * less than \a min_bend over the interval: such a non-rigid area is noise in the merge-error
+  * (a rigid segment does not bend), so its areas become rigid and its bones are contracted.
+  * When every joint is that stiff the motion is too small to tell (a short capture), and all
+  * are kept (PartialStructure::all_stiff). */
+void
+removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
+                   std::vector<SurfaceArea>& areas, double min_bend)
+{
+  std::vector<bool> stiff;
+  for (const LocalJoint& joint : partial.joints)
+    stiff.push_back (joint.bend < min_bend);
+  partial.all_stiff = !stiff.empty () && std::all_of (stiff.begin (), stiff.end (), [] (bool b) { return b; });
+  if (partial.all_stiff)
+    return;
+  const std::vector<int> renumbered = contractJoints (partial, stiff);
+  std::vector<std::vector<int>> kept_vertices;
+  for (std::size_t j = 0; j < stiff.size (); ++j)
+    if (!stiff[j])
+      kept_vertices.push_back (std::move (joint_vertices[j]));
   joint_vertices = std::move (kept_vertices);
+  for (SurfaceArea& area : areas)
+    if (area.joint >= 0)
+    {
+      if (stiff[area.joint])
+        area.kind = AreaKind::Rigid;
+      area.joint = renumbered[area.joint];
+    }
 }
 
 /** Section 6.3.1 on one interval: a joint per non-rigid area (areas of overlapping cones that
@@ -426,6 +438,44 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
   }
 }
 
+/** Drops, from every interval's \a partials, the (non-tip) joints of the whole sequence that
+  * fewer than \a min_seen intervals measured, and renumbers \a global. Contact cuts a sequence
+  * into short intervals whose own non-rigid areas, unpaired with any other interval's, are
+  * mostly noise; a joint the body really has bends, and is found, in most intervals. Their
+  * non-rigid areas keep their kind and lose their joint (SurfaceArea::joint -1). */
+void
+dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vector<IntervalSegmentation>& segmentations,
+                              std::vector<GlobalJoint>& global, int min_seen)
+{
+  std::vector<int> seen (global.size (), 0);
+  for (const PartialStructure& partial : partials)
+    for (const LocalJoint& joint : partial.joints)
+      ++seen[joint.global];
+  std::vector<int> new_global (global.size (), -1);
+  std::vector<GlobalJoint> kept;
+  for (std::size_t g = 0; g < global.size (); ++g)
+    if (global[g].tip || seen[g] >= min_seen)
+    {
+      new_global[g] = static_cast<int> (kept.size ());
+      kept.push_back (global[g]);
+    }
+  if (kept.size () == global.size ())
+    return;
+  for (std::size_t i = 0; i < partials.size (); ++i)
+  {
+    std::vector<bool> drop;
+    for (const LocalJoint& joint : partials[i].joints)
+      drop.push_back (new_global[joint.global] < 0);
+    const std::vector<int> renumbered = contractJoints (partials[i], drop);
+    for (LocalJoint& joint : partials[i].joints)
+      joint.global = new_global[joint.global];
+    for (SurfaceArea& area : segmentations[i].areas)
+      if (area.joint >= 0)
+        area.joint = renumbered[area.joint];
+  }
+  global = std::move (kept);
+}
+
 /** Mean distance between joints \a a and \a b over the frames where both are known. */
 double
 meanDistance (const JointTracks& tracks, int a, int b)
@@ -551,6 +601,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     throw KinematicsException ("kinematic structure: the overlap fraction must be in [0, 1]");
   if (!(joint_match_distance_ >= 0.0) || !std::isfinite (joint_match_distance_))
     throw KinematicsException ("kinematic structure: the joint match distance must be non-negative");
+  if (minimum_intervals_seen_ < 1)
+    throw KinematicsException ("kinematic structure: a joint must be seen in at least one interval");
   if (!(minimum_bend_ >= 0.0 && minimum_bend_ < 180.0))
     throw KinematicsException ("kinematic structure: the minimum bend must be in [0, 180) degrees");
   structure = KinematicStructure ();
@@ -591,6 +643,10 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     identifyJoints (partials.back (), interval.interval.begin, radius, global);
     reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
   }
+  if (intervals_.size () > 1)
+    dropJointsSeenInFewIntervals (partials, structure.segmentations, global,
+                                  std::min (minimum_intervals_seen_, static_cast<int> (intervals_.size ())));
+
   // Segmentation areas name their joint by its number in the whole sequence.
   for (std::size_t i = 0; i < partials.size (); ++i)
     for (SurfaceArea& area : structure.segmentations[i].areas)

@@ -138,6 +138,18 @@ public:
   double
   getMinimumBend () const { return minimum_bend_; }
 
+  /** \brief A joint (not a tip) measured in fewer intervals than this is dropped, its bones
+    * contracted (default 2, capped at the number of intervals; 1: keep every joint). Contact
+    * cuts a sequence into short intervals whose own non-rigid areas, unpaired with any other
+    * interval's, are mostly noise, while a joint the body really has is found in most of them.
+    */
+  void
+  setMinimumIntervalsSeen (int intervals) { minimum_intervals_seen_ = intervals; }
+
+  /** \brief The minimum number of intervals a joint is measured in. */
+  int
+  getMinimumIntervalsSeen () const { return minimum_intervals_seen_; }
+
   /** \brief The bone-length optimisation's settings (smoothness, iterations); its input is
     * ignored.
     */
@@ -169,6 +181,7 @@ private:
   double overlap_fraction_ = kDefaultOverlapFraction;
   double joint_match_distance_ = kDefaultJointMatchDistance;
   double minimum_bend_ = kDefaultMinimumBend;
+  int minimum_intervals_seen_ = 2;
   ProgressCallback progress_;
 };
 
