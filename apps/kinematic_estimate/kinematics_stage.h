@@ -33,7 +33,7 @@ struct KinematicsStageOptions
   /** \brief Joints that bend less than this over an interval are dropped, degrees. */
   double minimum_bend = KinematicEstimator::kDefaultMinimumBend;
   /** \brief Joints measured in fewer intervals than this are dropped (capped at the count). */
-  int minimum_intervals = KinematicEstimator ().getMinimumIntervalsSeen ();
+  int minimum_intervals = KinematicEstimator::kDefaultMinimumIntervalsSeen;
 };
 
 /** \brief theta_r from its option text: a positive number, or empty for "auto".

@@ -58,6 +58,8 @@ public:
   static constexpr double kDefaultOverlapFraction = 0.2;
   /** \brief Default smallest bend of a joint over an interval, degrees. */
   static constexpr double kDefaultMinimumBend = 8.0;
+  /** \brief Default smallest number of intervals a joint (not a tip) is measured in. */
+  static constexpr int kDefaultMinimumIntervalsSeen = 2;
 
   /** \brief An estimator with the paper's settings (see recommendedConeSettings () for
     * better ones). */
@@ -181,7 +183,7 @@ private:
   double overlap_fraction_ = kDefaultOverlapFraction;
   double joint_match_distance_ = kDefaultJointMatchDistance;
   double minimum_bend_ = kDefaultMinimumBend;
-  int minimum_intervals_seen_ = 2;
+  int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
   ProgressCallback progress_;
 };
 
