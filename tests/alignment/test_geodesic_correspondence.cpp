@@ -72,6 +72,43 @@ TEST_P (CorrespondenceByLeafCount, AgreesWithBruteForce)
   }
 }
 
+TEST_P (CorrespondenceByLeafCount, CandidatesAreTheKNearestInOrder)
+{
+  const int leaves = GetParam ();
+  std::mt19937 rng (2000 + leaves);
+  const GeodesicCoordinates source = randomCoordinates (200, leaves, rng);
+  const GeodesicCoordinates target = randomCoordinates (500, leaves, rng);
+  GeodesicCorrespondence correspondence;
+  correspondence.setInputSource (source);
+  correspondence.setInputTarget (target);
+  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> indices;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;
+  const int k = 16;
+  correspondence.determineCandidates (k, indices, distances);
+  ASSERT_EQ (indices.rows (), 200);
+  ASSERT_EQ (indices.cols (), k);
+  for (Eigen::Index s = 0; s < source.rows (); ++s)
+  {
+    // Brute force: the k smallest distances, in order.
+    std::vector<std::pair<double, int>> all;
+    for (Eigen::Index t = 0; t < target.rows (); ++t)
+      all.emplace_back ((target.row (t) - source.row (s)).norm (), static_cast<int> (t));
+    std::sort (all.begin (), all.end ());
+    for (int j = 0; j < k; ++j)
+    {
+      EXPECT_EQ (indices (s, j), all[j].second) << "row " << s << " candidate " << j;
+      EXPECT_NEAR (distances (s, j), all[j].first, 1e-12);
+    }
+  }
+  // More candidates than target rows: every row, once.
+  GeodesicCorrespondence small;
+  small.setInputSource (source);
+  small.setInputTarget (target.topRows (5));
+  small.determineCandidates (k, indices, distances);
+  EXPECT_EQ (indices.cols (), 5);
+  EXPECT_THROW (small.determineCandidates (0, indices, distances), KinematicsException);
+}
+
 TEST_P (CorrespondenceByLeafCount, ReciprocalMatchesAreMutualNearestNeighbours)
 {
   const int leaves = GetParam ();
