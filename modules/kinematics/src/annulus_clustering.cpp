@@ -155,6 +155,18 @@ nonRigidFlags (const std::vector<AnnulusRange>& clusters, int annuli)
   return flags;
 }
 
+void
+labelArea (const std::vector<int>& vertices, int label, bool non_rigid, std::vector<int>& labels,
+           std::vector<bool>& labelled_non_rigid)
+{
+  for (int v : vertices)
+    if (labels[v] < 0 || (non_rigid && !labelled_non_rigid[v]))
+    {
+      labels[v] = label;
+      labelled_non_rigid[v] = non_rigid;
+    }
+}
+
 std::vector<ConeArea>
 areasFromFlags (const std::vector<bool>& flags, const Cone& cone, int& next_label)
 {

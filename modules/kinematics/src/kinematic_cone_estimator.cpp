@@ -429,15 +429,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       flags.resize (static_cast<std::size_t> (cone.cone.annulusCount ()), false);
       cone.areas = areasFromFlags (flags, cone.cone, next_label);
       for (const ConeArea& area : cone.areas)
-      {
-        const bool non_rigid = area.kind == AreaKind::NonRigid;
-        for (int v : area.vertices)
-          if (out.labels[v] < 0 || (non_rigid && !label_is_non_rigid[v]))
-          {
-            out.labels[v] = area.label;
-            label_is_non_rigid[v] = non_rigid;
-          }
-      }
+        labelArea (area.vertices, area.label, area.kind == AreaKind::NonRigid, out.labels, label_is_non_rigid);
       out.cones.push_back (std::move (cone));
     }
     result.intervals.push_back (std::move (out));

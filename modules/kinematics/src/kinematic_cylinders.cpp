@@ -117,10 +117,9 @@ std::vector<int>
 labelVertices (const TriangleMesh& reference, const std::vector<SurfaceArea>& areas)
 {
   std::vector<int> labels (static_cast<std::size_t> (reference.vertexCount ()), -1);
+  std::vector<bool> labelled_non_rigid (labels.size (), false);
   for (const SurfaceArea& area : areas)
-    for (int v : area.vertices)
-      if (labels[v] < 0 || (area.kind == AreaKind::NonRigid && areas[labels[v]].kind == AreaKind::Rigid))
-        labels[v] = area.label;
+    labelArea (area.vertices, area.label, area.kind == AreaKind::NonRigid, labels, labelled_non_rigid);
   const MeshTopology& topology = reference.topology ();
   std::deque<int> queue;
   for (int v = 0; v < reference.vertexCount (); ++v)

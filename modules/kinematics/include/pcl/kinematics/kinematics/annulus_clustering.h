@@ -111,5 +111,14 @@ nonRigidFlags (const std::vector<AnnulusRange>& clusters, int annuli);
 std::vector<ConeArea>
 areasFromFlags (const std::vector<bool>& flags, const Cone& cone, int& next_label);
 
+/** \brief Labels \a vertices with \a label in the per-vertex \a labels (-1: none yet). Areas
+  * overlap where cones meet, and a vertex in two areas takes the non-rigid one: the joint
+  * between two limbs is what the overlap shows. \a labelled_non_rigid[v] records the kind of
+  * v's label; both vectors have one entry per vertex.
+  */
+void
+labelArea (const std::vector<int>& vertices, int label, bool non_rigid, std::vector<int>& labels,
+           std::vector<bool>& labelled_non_rigid);
+
 }  // namespace kinematics
 }  // namespace pcl
