@@ -442,7 +442,8 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
   * fewer than \a min_seen intervals measured, and renumbers \a global. Contact cuts a sequence
   * into short intervals whose own non-rigid areas, unpaired with any other interval's, are
   * mostly noise; a joint the body really has bends, and is found, in most intervals. Their
-  * non-rigid areas keep their kind and lose their joint (SurfaceArea::joint -1). */
+  * non-rigid areas keep their kind and lose their joint (SurfaceArea::joint -1). When that
+  * would leave no joint but the tips, every joint is kept. */
 void
 dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vector<IntervalSegmentation>& segmentations,
                               std::vector<GlobalJoint>& global, int min_seen)
@@ -459,7 +460,9 @@ dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vect
       new_global[g] = static_cast<int> (kept.size ());
       kept.push_back (global[g]);
     }
-  if (kept.size () == global.size ())
+  // Nothing to drop, or nothing would be left but tips: keep every joint.
+  if (kept.size () == global.size () ||
+      std::all_of (kept.begin (), kept.end (), [] (const GlobalJoint& g) { return g.tip; }))
     return;
   for (std::size_t i = 0; i < partials.size (); ++i)
   {

@@ -144,6 +144,7 @@ public:
     * contracted (default 2, capped at the number of intervals; 1: keep every joint). Contact
     * cuts a sequence into short intervals whose own non-rigid areas, unpaired with any other
     * interval's, are mostly noise, while a joint the body really has is found in most of them.
+    * When no joint but the tips would be left, every joint is kept.
     */
   void
   setMinimumIntervalsSeen (int intervals) { minimum_intervals_seen_ = intervals; }
