@@ -19,7 +19,9 @@ struct KinematicsStageOptions
 {
   /** \brief The merge threshold theta_r as a number (paper: 1.2), or "auto" (sweep, the
     * paper's criterion). */
-  std::string theta_r = "auto";  // as recommendedConeSettings ()
+  std::string theta_r = recommendedConeSettings ().getAutoMergeThreshold ()
+                            ? "auto"
+                            : std::to_string (recommendedConeSettings ().getMergeThreshold ());
   /** \brief Annulus width as a fraction of the largest leaf distance (paper: 1/25). */
   double annulus_width = recommendedConeSettings ().getAnnulusWidthFraction ();
   /** \brief Rigid motions compare frames t and t + frame_step (paper: 1). */

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <iostream>
 #include <random>
 
@@ -18,6 +19,27 @@ using pcl::kinematics::testing::makeScenario;
 using pcl::kinematics::testing::Scenario;
 
 namespace {
+
+/** Step III with the recommended cone settings on \a intervals, \a configure applied first. */
+KinematicStructure
+estimateStructure (const std::vector<AlignedInterval::ConstPtr>& intervals,
+                   const std::function<void (KinematicEstimator&)>& configure = {})
+{
+  KinematicEstimator estimator;
+  estimator.setConeEstimator (recommendedConeSettings ());
+  if (configure)
+    configure (estimator);
+  estimator.setInputIntervals (intervals);
+  KinematicStructure structure;
+  estimator.estimate (structure);
+  return structure;
+}
+
+long
+interiorJointCount (const KinematicStructure& structure)
+{
+  return std::count (structure.is_tip.begin (), structure.is_tip.end (), false);
+}
 
 RigidMotion
 rotationAbout (const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& shift)
@@ -116,11 +138,7 @@ TEST_P (ScoredStructure, FindsTheBendingJointsWithFixedBoneLengths)
 {
   const Body body = GetParam ();
   const Scenario s = makeScenario (body.preset, body.seed, 0.0, 32);
-  KinematicEstimator estimator;
-  estimator.setConeEstimator (recommendedConeSettings ());
-  estimator.setInputIntervals (std::vector<AlignedInterval::ConstPtr>{s.interval});
-  KinematicStructure structure;
-  estimator.estimate (structure);
+  const KinematicStructure structure = estimateStructure ({s.interval});
   ASSERT_NO_THROW (structure.skeleton.validate ());
   EXPECT_EQ (std::count (structure.is_tip.begin (), structure.is_tip.end (), true),
              static_cast<long> (s.interval->leaves.size ()));
@@ -149,16 +167,7 @@ TEST (KinematicEstimator, JointsThatBendLessThanTheMinimumAreDropped)
 {
   const Scenario s = makeScenario ("human", 441, 0.0);
   const auto structureWith = [&] (double min_bend) {
-    KinematicEstimator estimator;
-    estimator.setConeEstimator (recommendedConeSettings ());
-    estimator.setMinimumBend (min_bend);
-    estimator.setInputIntervals (std::vector<AlignedInterval::ConstPtr>{s.interval});
-    KinematicStructure structure;
-    estimator.estimate (structure);
-    return structure;
-  };
-  const auto interiorJoints = [] (const KinematicStructure& structure) {
-    return std::count (structure.is_tip.begin (), structure.is_tip.end (), false);
+    return estimateStructure ({s.interval}, [&] (KinematicEstimator& e) { e.setMinimumBend (min_bend); });
   };
   const auto nonRigidAreas = [] (const KinematicStructure& structure) {
     const auto& areas = structure.segmentations.front ().areas;
@@ -166,7 +175,7 @@ TEST (KinematicEstimator, JointsThatBendLessThanTheMinimumAreDropped)
   };
   const KinematicStructure all = structureWith (0.0);
   const KinematicStructure stiff = structureWith (40.0);
-  EXPECT_LT (interiorJoints (stiff), interiorJoints (all));
+  EXPECT_LT (interiorJointCount (stiff), interiorJointCount (all));
   EXPECT_LT (nonRigidAreas (stiff), nonRigidAreas (all));
   // Same areas, some of them relabelled rigid; every vertex still labelled.
   ASSERT_EQ (stiff.segmentations.front ().areas.size (), all.segmentations.front ().areas.size ());
@@ -206,21 +215,12 @@ TEST (KinematicEstimator, JointsMeasuredInOneIntervalOnlyAreDropped)
   const std::vector<AlignedInterval::ConstPtr> thirds{subInterval (*s.interval, 0, 11), subInterval (*s.interval, 12, 23),
                                                       subInterval (*s.interval, 24, 35)};
   const auto structureWith = [&] (int min_seen) {
-    KinematicEstimator estimator;
-    estimator.setConeEstimator (recommendedConeSettings ());
-    estimator.setMinimumIntervalsSeen (min_seen);
-    estimator.setInputIntervals (thirds);
-    KinematicStructure structure;
-    estimator.estimate (structure);
-    return structure;
+    return estimateStructure (thirds, [&] (KinematicEstimator& e) { e.setMinimumIntervalsSeen (min_seen); });
   };
   const KinematicStructure all = structureWith (1);
   const KinematicStructure kept = structureWith (2);
-  const auto interior = [] (const KinematicStructure& structure) {
-    return std::count (structure.is_tip.begin (), structure.is_tip.end (), false);
-  };
-  EXPECT_GE (interior (all), interior (kept));
-  EXPECT_GT (interior (kept), 0);
+  EXPECT_GE (interiorJointCount (all), interiorJointCount (kept));
+  EXPECT_GT (interiorJointCount (kept), 0);
   for (int j = 0; j < kept.measured.jointCount (); ++j)
   {
     if (kept.is_tip[j])

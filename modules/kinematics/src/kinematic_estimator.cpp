@@ -443,8 +443,8 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
   * into short intervals whose own non-rigid areas, unpaired with any other interval's, are
   * mostly noise; a joint the body really has bends, and is found, in most intervals. Their
   * non-rigid areas keep their kind and lose their joint (SurfaceArea::joint -1). When that
-  * would leave no joint but the tips, every joint is kept. */
-void
+  * would leave no joint but the tips, every joint is kept and false is returned. */
+bool
 dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vector<IntervalSegmentation>& segmentations,
                               std::vector<GlobalJoint>& global, int min_seen)
 {
@@ -460,10 +460,10 @@ dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vect
       new_global[g] = static_cast<int> (kept.size ());
       kept.push_back (global[g]);
     }
-  // Nothing to drop, or nothing would be left but tips: keep every joint.
-  if (kept.size () == global.size () ||
-      std::all_of (kept.begin (), kept.end (), [] (const GlobalJoint& g) { return g.tip; }))
-    return;
+  if (kept.size () == global.size ())
+    return true;
+  if (std::all_of (kept.begin (), kept.end (), [] (const GlobalJoint& g) { return g.tip; }))
+    return false;
   for (std::size_t i = 0; i < partials.size (); ++i)
   {
     std::vector<bool> drop;
@@ -477,6 +477,7 @@ dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vect
         area.joint = renumbered[area.joint];
   }
   global = std::move (kept);
+  return true;
 }
 
 /** Mean distance between joints \a a and \a b over the frames where both are known. */
@@ -646,9 +647,10 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     identifyJoints (partials.back (), interval.interval.begin, radius, global);
     reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
   }
-  if (intervals_.size () > 1)
-    dropJointsSeenInFewIntervals (partials, structure.segmentations, global,
-                                  std::min (minimum_intervals_seen_, static_cast<int> (intervals_.size ())));
+  const int min_seen = std::min (minimum_intervals_seen_, static_cast<int> (intervals_.size ()));
+  if (!dropJointsSeenInFewIntervals (partials, structure.segmentations, global, min_seen))
+    structure.warnings.push_back ("every joint was measured in fewer than " + std::to_string (min_seen)
+                                  + " intervals (setMinimumIntervalsSeen); all are kept, though some may be noise");
 
   // Segmentation areas name their joint by its number in the whole sequence.
   for (std::size_t i = 0; i < partials.size (); ++i)
