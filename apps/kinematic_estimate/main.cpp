@@ -53,7 +53,6 @@ struct Options
   int arap_iterations = GeodesicAligner ().getArapIterations ();
   double constraint_weight = GeodesicAligner ().getConstraintWeight ();
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
-  int match_candidates = GeodesicAligner ().getMatchCandidates ();
   double guess_weight = GeodesicAligner ().getGuessWeight ();
   // Step III
   apps::KinematicsStageOptions cones;
@@ -184,7 +183,6 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   aligner.setArapIterations (options.arap_iterations);
   aligner.setConstraintWeight (options.constraint_weight);
   aligner.setRefinementRounds (options.refinement_rounds);
-  aligner.setMatchCandidates (options.match_candidates);
   aligner.setGuessWeight (options.guess_weight);
   aligner.setThreads (options.threads);
   aligner.setProgressCallback (bar.callback ());
@@ -208,7 +206,6 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
                                      {"arap_iterations", options.arap_iterations},
                                      {"constraint_weight", options.constraint_weight},
                                      {"refinement_rounds", options.refinement_rounds},
-                                     {"match_candidates", options.match_candidates},
                                      {"guess_weight", options.guess_weight}};
   nlohmann::json section;
   section["folder"] = "aligned";
@@ -377,14 +374,9 @@ main (int argc, char** argv)
       ->check (CLI::Range (0, 1000))
       ->capture_default_str ()
       ->group (step2);
-  app.add_option ("--match-candidates", options.match_candidates,
-                  "Candidates of nearest geodesic coordinates per vertex; the match is the one that also lies "
-                  "near the vertex's position in the neighbouring frame (1: nearest coordinates only, as the paper)")
-      ->check (CLI::Range (1, 1024))
-      ->capture_default_str ()
-      ->group (step2);
   app.add_option ("--guess-weight", options.guess_weight,
-                  "Weight of the distance from the neighbouring frame's position among the match candidates")
+                  "Weight of the distance from the neighbouring frame's position in the match of eq. (5), against "
+                  "the squared geodesic-coordinate distance per leaf (0: nearest coordinates only, as the paper)")
       ->check (CLI::Range (0.0, 1e9))
       ->capture_default_str ()
       ->group (step2);

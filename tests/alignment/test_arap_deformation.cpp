@@ -417,6 +417,43 @@ TEST (ArapDeformation, ResultDoesNotDependOnEarlierCalls)
   EXPECT_LT ((a - b).cwiseAbs ().maxCoeff (), 1e-12);
 }
 
+TEST (ArapDeformation, AWarmStartChangesNothingButTheStartingRotations)
+{
+  // Three warm-started calls of 10 iterations, each from the last output, retrace one call of
+  // 30: the local step refits every rotation, the warm start only seeds it.
+  const int segments = 24;
+  const int rings = 40;
+  const double height = 3.0;
+  const TriangleMesh mesh = synthetic::makeOpenCylinder (0.25, height, segments, rings);
+  std::vector<int> handles;
+  for (int r : {0, 1, rings - 1, rings})
+    for (int s = 0; s < segments; ++s)
+      handles.push_back (r * segments + s);
+  Vertices targets (static_cast<Eigen::Index> (handles.size ()), 3);
+  for (std::size_t k = 0; k < handles.size (); ++k)
+    targets.row (k) = bend (mesh.vertices ().row (handles[k]), height, M_PI / 2.0);
+  ArapDeformation once;
+  once.setInputMesh (std::make_shared<TriangleMesh> (mesh));
+  once.setConstraintVertices (handles);
+  once.setConstraintWeight (100.0);
+  EXPECT_FALSE (once.getWarmStart ());
+  ArapDeformation warm = once;
+  once.setIterations (30);
+  Vertices reference;
+  once.deform (targets, reference);
+  warm.setWarmStart (true);
+  Vertices positions = mesh.vertices ();
+  for (int call = 0; call < 3; ++call)
+  {
+    Vertices next;
+    warm.deform (targets, next, positions);
+    positions = std::move (next);
+  }
+  EXPECT_LT ((positions - reference).cwiseAbs ().maxCoeff (), 1e-9 * height);
+  for (int v = 0; v < mesh.vertexCount (); ++v)
+    EXPECT_LT ((warm.getRotations ()[v] - once.getRotations ()[v]).cwiseAbs ().maxCoeff (), 1e-8) << "vertex " << v;
+}
+
 TEST (ArapDeformation, SeparateComponentsFollowTheirOwnConstraints)
 {
   const TriangleMesh one = synthetic::makeIcosphere (1.0, 2);

@@ -474,7 +474,6 @@ TEST (GeodesicAligner, RejectsBadInput)
   EXPECT_THROW (aligner.setConstraintWeight (-1.0), KinematicsException);
   EXPECT_THROW (aligner.setRefinementRounds (-1), KinematicsException);
   EXPECT_THROW (aligner.setTrackingProminenceRatio (0.0), KinematicsException);
-  EXPECT_THROW (aligner.setMatchCandidates (0), KinematicsException);
   EXPECT_THROW (aligner.setGuessWeight (-1.0), KinematicsException);
   EXPECT_THROW (aligner.setGuessWeight (std::nan ("")), KinematicsException);
 }

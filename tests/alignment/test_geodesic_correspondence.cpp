@@ -72,41 +72,36 @@ TEST_P (CorrespondenceByLeafCount, AgreesWithBruteForce)
   }
 }
 
-TEST_P (CorrespondenceByLeafCount, CandidatesAreTheKNearestInOrder)
+TEST_P (CorrespondenceByLeafCount, MatchNearGuessMinimisesItsCostOverEveryRow)
 {
   const int leaves = GetParam ();
-  std::mt19937 rng (2000 + leaves);
-  const GeodesicCoordinates source = randomCoordinates (200, leaves, rng);
-  const GeodesicCoordinates target = randomCoordinates (500, leaves, rng);
-  GeodesicCorrespondence correspondence;
-  correspondence.setInputSource (source);
-  correspondence.setInputTarget (target);
-  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> indices;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;
-  const int k = 16;
-  correspondence.determineCandidates (k, indices, distances);
-  ASSERT_EQ (indices.rows (), 200);
-  ASSERT_EQ (indices.cols (), k);
-  for (Eigen::Index s = 0; s < source.rows (); ++s)
+  std::mt19937 rng (3000 + leaves);
+  const GeodesicCoordinates reference = randomCoordinates (300, leaves, rng);
+  const GeodesicCoordinates frame = randomCoordinates (700, leaves, rng);
+  const GeodesicCoordinates guess_rows = randomCoordinates (300, 3, rng);
+  const GeodesicCoordinates position_rows = randomCoordinates (700, 3, rng);
+  const Vertices guess = guess_rows;
+  const Vertices positions = position_rows;
+  for (const double weight : {0.0, 0.3, 4.0})
   {
-    // Brute force: the k smallest distances, in order.
-    std::vector<std::pair<double, int>> all;
-    for (Eigen::Index t = 0; t < target.rows (); ++t)
-      all.emplace_back ((target.row (t) - source.row (s)).norm (), static_cast<int> (t));
-    std::sort (all.begin (), all.end ());
-    for (int j = 0; j < k; ++j)
+    Eigen::VectorXi match;
+    Eigen::VectorXd distance;
+    matchNearGuess (reference, frame, positions, guess, weight, match, distance);
+    ASSERT_EQ (match.size (), 300);
+    for (Eigen::Index v = 0; v < reference.rows (); ++v)
     {
-      EXPECT_EQ (indices (s, j), all[j].second) << "row " << s << " candidate " << j;
-      EXPECT_NEAR (distances (s, j), all[j].first, 1e-12);
+      const auto cost = [&] (Eigen::Index t) {
+        return (reference.row (v) - frame.row (t)).squaredNorm () / leaves +
+               weight * (positions.row (t) - guess.row (v)).squaredNorm ();
+      };
+      Eigen::Index best = 0;
+      for (Eigen::Index t = 1; t < frame.rows (); ++t)
+        if (cost (t) < cost (best))
+          best = t;
+      EXPECT_EQ (match[v], best) << "weight " << weight << " row " << v;
+      EXPECT_NEAR (distance[v], (reference.row (v) - frame.row (match[v])).norm (), 1e-12);
     }
   }
-  // More candidates than target rows: every row, once.
-  GeodesicCorrespondence small;
-  small.setInputSource (source);
-  small.setInputTarget (target.topRows (5));
-  small.determineCandidates (k, indices, distances);
-  EXPECT_EQ (indices.cols (), 5);
-  EXPECT_THROW (small.determineCandidates (0, indices, distances), KinematicsException);
 }
 
 TEST_P (CorrespondenceByLeafCount, ReciprocalMatchesAreMutualNearestNeighbours)
@@ -231,6 +226,31 @@ TEST (GeodesicCorrespondence, LeafSizeChangesNothingButSpeed)
     EXPECT_EQ (indices, reference_indices) << "leaf size " << leaf;
     EXPECT_EQ (distances, reference_distances) << "leaf size " << leaf;
   }
+}
+
+TEST (GeodesicCorrespondence, TheGuessTellsApartPointsOfEqualCoordinates)
+{
+  // The front and back of a torso: two target points at the same distances from every leaf.
+  // Nearest coordinates cannot choose; the guess (the vertex's last position) can.
+  const GeodesicCoordinates reference = (GeodesicCoordinates (1, 2) << 1.0, 1.0).finished ();
+  const GeodesicCoordinates frame = (GeodesicCoordinates (2, 2) << 1.0, 1.0, 1.0, 1.0).finished ();
+  const Vertices positions = (Vertices (2, 3) << 0.0, 0.0, 0.1, 0.0, 0.0, -0.1).finished ();
+  for (const double z : {0.08, -0.08})
+  {
+    const Vertices guess = (Vertices (1, 3) << 0.0, 0.0, z).finished ();
+    Eigen::VectorXi match;
+    Eigen::VectorXd distance;
+    matchNearGuess (reference, frame, positions, guess, 1.0, match, distance);
+    EXPECT_EQ (match[0], z > 0.0 ? 0 : 1);
+    EXPECT_DOUBLE_EQ (distance[0], 0.0);
+  }
+  Eigen::VectorXi match;
+  Eigen::VectorXd distance;
+  const Vertices one = Vertices::Zero (1, 3);
+  EXPECT_THROW (matchNearGuess (reference, frame, positions, one, -1.0, match, distance), KinematicsException);
+  EXPECT_THROW (matchNearGuess (reference, frame, one, one, 1.0, match, distance), KinematicsException);
+  EXPECT_THROW (matchNearGuess (reference, frame.leftCols (1), positions, one, 1.0, match, distance),
+                KinematicsException);
 }
 
 TEST (GeodesicCorrespondence, RejectsBadInput)

@@ -198,6 +198,7 @@ ArapDeformation::setInputMesh (const TriangleMesh::ConstPtr& reference)
   reference_ = reference;
   geometry_.reset ();
   factor_.reset ();
+  rotations_.clear ();  // a warm start belongs to the old mesh
 }
 
 void
@@ -423,14 +424,18 @@ ArapDeformation::deform (const Vertices& targets, Vertices& output, const Vertic
 
   Vertices positions = guess;
   Vertices rhs (n, 3), work (n, 3);
-  rotations_.assign (n, Eigen::Matrix3d::Identity ());
-  left_vectors_ = geometry_->rest_left_vectors;
+  const bool warm = warm_start_ && rotations_.size () == static_cast<std::size_t> (n);
+  if (!warm)
+  {
+    rotations_.assign (n, Eigen::Matrix3d::Identity ());
+    left_vectors_ = geometry_->rest_left_vectors;
+  }
   energy_history_.clear ();
   energy_history_.reserve (iterations_);
   for (int iteration = 0; iteration < iterations_; ++iteration)
   {
     // The local step also yields E(p^k, R^k) of the previous iteration for free.
-    const double arap = fitRotations (positions, rotations_, left_vectors_, iteration > 0);
+    const double arap = fitRotations (positions, rotations_, left_vectors_, warm || iteration > 0);
     if (iteration > 0)
       energy_history_.push_back (arap + constraintEnergy (positions, targets));
     solveGlobalStep (fixed_rhs, positions, rhs, work);

@@ -61,15 +61,6 @@ GeodesicAligner::setRefinementIterations (int iterations)
 }
 
 void
-GeodesicAligner::setMatchCandidates (int candidates)
-{
-  if (candidates < 1)
-    throw KinematicsException ("GeodesicAligner: at least one match candidate per vertex is needed, not " +
-                               std::to_string (candidates));
-  match_candidates_ = candidates;
-}
-
-void
 GeodesicAligner::setGuessWeight (double weight)
 {
   if (!(weight >= 0.0) || !std::isfinite (weight))
@@ -339,42 +330,6 @@ displacementDisagreement (const MeshTopology& topology, const TriangleMesh& targ
   return disagreement;
 }
 
-/** Eq. (5) made robust to ambiguous coordinates. A torso's front and back, or the points of a
-  * limb's cross-section, lie at almost the same distances from every leaf, so the nearest
-  * coordinates alone let the match slide round the body from frame to frame. Of the \a k
-  * targets of nearest coordinates, the one taken minimises its squared coordinate distance
-  * per leaf plus \a guess_weight times its squared distance from the vertex's guess (its
-  * position in the neighbouring frame, which moved little). */
-void
-matchNearGuess (GeodesicCorrespondence& correspondence, int k, double guess_weight, const TriangleMesh& target,
-                const Vertices& guess, Eigen::VectorXi& match, Eigen::VectorXd& distance)
-{
-  Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> candidates;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> distances;
-  correspondence.determineCandidates (k, candidates, distances);
-  const double per_leaf = 1.0 / static_cast<double> (correspondence.getInputSource ().cols ());
-  const Eigen::Index n = candidates.rows ();
-  match.resize (n);
-  distance.resize (n);
-  for (Eigen::Index v = 0; v < n; ++v)
-  {
-    Eigen::Index best = 0;
-    double best_cost = std::numeric_limits<double>::infinity ();
-    for (Eigen::Index j = 0; j < candidates.cols (); ++j)
-    {
-      const double gap = (target.vertices ().row (candidates (v, j)) - guess.row (v)).squaredNorm ();
-      const double cost = per_leaf * distances (v, j) * distances (v, j) + guess_weight * gap;
-      if (cost < best_cost)
-      {
-        best_cost = cost;
-        best = j;
-      }
-    }
-    match[v] = candidates (v, best);
-    distance[v] = distances (v, best);
-  }
-}
-
 }  // namespace
 
 void
@@ -462,12 +417,10 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   const auto runChain = [&] (int step) {
     GeodesicDistance geodesic;
     geodesic.setMethod (GeodesicMethod::FastMarching);
-    GeodesicCorrespondence correspondence;
-    if (geodesic_matching)
-      correspondence.setInputSource (reference_coordinates);
-    ArapDeformation match_arap = arap;  // shares the factorisation
-    ArapDeformation refine = arap;
-    refine.setIterations (refinement_iterations_);
+    // Shares the factorisation; each deformation starts from the rotations of the one before
+    // (the neighbouring frame's, or the last round's), which moved little.
+    ArapDeformation chain_arap = arap;
+    chain_arap.setWarmStart (true);
     SurfaceProjection projection;
     for (int t = r + step; t >= 0 && t < size; t += step)
     {
@@ -490,14 +443,9 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         GeodesicCoordinates x = coordinatesOf (geodesic, t, leaf_sum);
         if (leaf_sum > 0.0 && reference_leaf_sum > 0.0)
           x *= reference_leaf_sum / leaf_sum;
-        correspondence.setInputTarget (std::move (x));
         Eigen::VectorXi match;
         Eigen::VectorXd distance;
-        // Eqs. (5)-(6), through GeodesicCorrespondence.
-        if (match_candidates_ > 1)
-          matchNearGuess (correspondence, match_candidates_, guess_weight_, target, guess, match, distance);
-        else
-          correspondence.determineCorrespondences (match, distance);
+        matchNearGuess (reference_coordinates, x, target.vertices (), guess, guess_weight_, match, distance);
         const std::vector<double> displacement = displacementDisagreement (reference.topology (), target, match, guess);
         const double distance_limit =
             rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);
@@ -522,14 +470,16 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
           ++heavy_rejection_frames;
       }
       Vertices deformed;
-      match_arap.deform (targets, deformed, guess);
+      chain_arap.setIterations (arap_iterations_);
+      chain_arap.deform (targets, deformed, guess);
+      chain_arap.setIterations (refinement_iterations_);
       // The rounds move the surface little: each projection starts from the last one's vertices.
       std::vector<int> hints (static_cast<std::size_t> (n), -1);
       for (int round = 0; round < refinement_rounds_; ++round)
       {
         projection.projectFrom (deformed, hints, closest);
         Vertices refined;
-        refine.deform (closest, refined, deformed);
+        chain_arap.deform (closest, refined, deformed);
         deformed = std::move (refined);
       }
       result.residuals[t] = projection.meanDistance (deformed);

@@ -1,5 +1,6 @@
 #include <pcl/kinematics/alignment/geodesic_correspondence.h>
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/triangle_mesh.h>
 
 #include <flann/algorithms/dist.h>
 #include <flann/algorithms/kdtree_single_index.h>
@@ -122,35 +123,6 @@ GeodesicCorrespondence::targetTree ()
 }
 
 void
-GeodesicCorrespondence::determineCandidates (int k,
-                                             Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& indices,
-                                             Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& distances)
-{
-  if (k < 1)
-    throw KinematicsException ("GeodesicCorrespondence: at least one candidate per vertex is needed, not " +
-                               std::to_string (k));
-  checkInputs ();
-  const Tree& tree = targetTree ();
-  const Eigen::Index n = source_.rows ();
-  const int count = static_cast<int> (std::min<Eigen::Index> (k, target_.rows ()));
-  indices.resize (n, count);
-  distances.resize (n, count);
-  std::vector<std::size_t> found (static_cast<std::size_t> (count));
-  flann::KNNResultSet<double> result (static_cast<std::size_t> (count));  // sorted, nearest first
-  for (Eigen::Index s = 0; s < n; ++s)
-  {
-    result.clear ();
-    tree.index.findNeighbors (result, source_.row (s).data (), tree.params);
-    result.copy (found.data (), distances.row (s).data (), count, true);
-    for (int j = 0; j < count; ++j)
-    {
-      indices (s, j) = static_cast<int> (found[j]);
-      distances (s, j) = std::sqrt (distances (s, j));
-    }
-  }
-}
-
-void
 GeodesicCorrespondence::determineCorrespondences (Eigen::VectorXi& indices,
                                                   Eigen::VectorXd& distances, double max_distance)
 {
@@ -193,6 +165,48 @@ GeodesicCorrespondence::determineReciprocalCorrespondences (Eigen::VectorXi& ind
     if (back != static_cast<int> (s) && std::sqrt (squared) < distances[s])
       indices[s] = -1;
   }
+}
+
+// Eq. (5) with a motion prior: the joint search is explained in the header.
+void
+matchNearGuess (const GeodesicCoordinates& reference, const GeodesicCoordinates& frame, const Vertices& positions,
+                const Vertices& guess, double guess_weight, Eigen::VectorXi& match, Eigen::VectorXd& distance)
+{
+  if (guess.rows () != reference.rows () || positions.rows () != frame.rows ())
+    throw KinematicsException ("matchNearGuess: " + std::to_string (guess.rows ()) + " guesses for " +
+                               std::to_string (reference.rows ()) + " reference rows, " +
+                               std::to_string (positions.rows ()) + " positions for " +
+                               std::to_string (frame.rows ()) + " frame rows");
+  if (reference.cols () < 1 || reference.cols () != frame.cols ())
+    throw KinematicsException ("matchNearGuess: " + std::to_string (reference.cols ()) +
+                               " reference coordinates per vertex, " + std::to_string (frame.cols ()) +
+                               " in the frame (one per leaf; the leaf counts must agree)");
+  if (!(guess_weight >= 0.0) || !std::isfinite (guess_weight))
+    throw KinematicsException ("matchNearGuess: the guess weight must be non-negative and finite");
+  GeodesicCorrespondence correspondence;
+  if (guess_weight == 0.0)
+  {
+    correspondence.setInputSource (reference);
+    correspondence.setInputTarget (frame);
+    correspondence.determineCorrespondences (match, distance);
+    return;
+  }
+  const Eigen::Index leaves = reference.cols ();
+  const double coordinate_scale = 1.0 / std::sqrt (static_cast<double> (leaves));
+  const double position_scale = std::sqrt (guess_weight);
+  const auto joined = [&] (const GeodesicCoordinates& x, const Vertices& p) {
+    GeodesicCoordinates rows (x.rows (), leaves + 3);
+    rows.leftCols (leaves) = coordinate_scale * x;
+    rows.rightCols (3) = position_scale * p;
+    return rows;
+  };
+  correspondence.setInputSource (joined (reference, guess));
+  correspondence.setInputTarget (joined (frame, positions));
+  Eigen::VectorXd joint_distance;
+  correspondence.determineCorrespondences (match, joint_distance);
+  distance.resize (reference.rows ());
+  for (Eigen::Index v = 0; v < reference.rows (); ++v)
+    distance[v] = (reference.row (v) - frame.row (match[v])).norm ();
 }
 
 }  // namespace kinematics

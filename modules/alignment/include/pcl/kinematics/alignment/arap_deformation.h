@@ -148,6 +148,20 @@ public:
   int
   getIterations () const { return iterations_; }
 
+  /** \brief When true, each deform() starts its local steps from the rotations the last
+    * deform() ended with, instead of the identity (default false). Nothing else carries
+    * over: the result is the same up to the convergence tolerance, and it comes sooner when
+    * the calls deform similar shapes one after the other (a frame after its neighbour, or
+    * closest-point rounds of one iteration each), because the rotations then need a Newton
+    * step or two rather than an SVD.
+    */
+  void
+  setWarmStart (bool warm_start) { warm_start_ = warm_start; }
+
+  /** \brief Whether deform() starts from the last rotations (default false). */
+  bool
+  getWarmStart () const { return warm_start_; }
+
   /** \brief Sets the edge weighting (default EdgeWeighting::Cotangent). Invalidates the
     * factorisation.
     */
@@ -257,6 +271,7 @@ private:
   std::vector<double> constraint_weights_;
   double constraint_weight_ = 1.0;
   int iterations_ = 10;
+  bool warm_start_ = false;
   EdgeWeighting weighting_ = EdgeWeighting::Cotangent;
   int factorization_count_ = 0;
   std::shared_ptr<const Geometry> geometry_;

@@ -31,11 +31,12 @@ namespace kinematics {
   * - frames are deformed outward from the reference, each starting from its neighbour's
   *   result moved on by that frame's own motion (the frame rate is high, section 5.1, and
   *   motion smooth: a fast limb's guess does not lag a frame behind);
-  * - the match of eq. (5) takes, of the getMatchCandidates () targets of nearest geodesic
-  *   coordinates, the one that also lies near the vertex's position in the neighbouring frame
-  *   (getGuessWeight ()): the points of a torso's or a limb's cross-section lie at almost the
-  *   same distances from every leaf, and nearest coordinates alone let the surface twist and
-  *   slide round the body (on a 40-frame human sweep, 4-5% of the diagonal on the torso);
+  * - the match of eq. (5) is the target vertex nearest in geodesic coordinates and in space to
+  *   the vertex's position in the neighbouring frame together (getGuessWeight ()), found by
+  *   one exact k-d tree search in R^(L+3): the points of a torso's or a limb's cross-section
+  *   lie at almost the same distances from every leaf, and nearest coordinates alone let the
+  *   surface twist and slide round the body (on a 40-frame human sweep, 4-5% of the diagonal
+  *   on the torso);
   * - each frame's coordinates are scaled so that its leaf-to-leaf distances sum to the
   *   reference's (the surface stretches a little where limbs bend);
   * - a match is rejected when its geodesic-coordinate distance exceeds
@@ -206,22 +207,12 @@ public:
   double
   getRejectionFactor () const { return rejection_factor_; }
 
-  /** \brief Candidates per reference vertex in the match of eq. (5) (default 64; 1: the
-    * paper's nearest geodesic coordinates alone). Of the candidates of nearest coordinates,
-    * the match minimises squared coordinate distance per leaf + getGuessWeight () x squared
-    * distance from the vertex's position in the neighbouring frame: coordinates fix where
-    * along the limbs a vertex lies, the small motion between frames fixes where round them
-    * (see the class description). \throws KinematicsException when below 1.
-    */
-  void
-  setMatchCandidates (int candidates);
-
-  /** \brief Candidates per reference vertex (default 64). */
-  int
-  getMatchCandidates () const { return match_candidates_; }
-
-  /** \brief Weight of the distance from the neighbouring frame's position among the match
-    * candidates (default 1; 0: nearest coordinates among them, as the paper).
+  /** \brief Weight of the distance from the neighbouring frame's position in the match of
+    * eq. (5) (default 1; 0: nearest geodesic coordinates alone, as the paper). The match
+    * minimises squared coordinate distance per leaf + this weight x squared distance from the
+    * vertex's position in the neighbouring frame, over every target vertex: coordinates fix
+    * where along the limbs a vertex lies, the small motion between frames fixes where round
+    * them (see the class description).
     * \throws KinematicsException when negative or not finite.
     */
   void
@@ -279,7 +270,6 @@ private:
   int refinement_rounds_ = 16;
   int refinement_iterations_ = 1;
   double rejection_factor_ = 3.0;
-  int match_candidates_ = 64;
   double guess_weight_ = 1.0;
   int threads_ = 0;
   ProgressCallback progress_;

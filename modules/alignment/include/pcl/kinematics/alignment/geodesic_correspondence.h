@@ -1,5 +1,7 @@
 #pragma once
 
+#include <pcl/kinematics/common/triangle_mesh.h>
+
 #include <Eigen/Core>
 
 #include <limits>
@@ -107,18 +109,6 @@ public:
                                            double max_distance
                                            = std::numeric_limits<double>::infinity ());
 
-  /** \brief The \a k target rows nearest to each source row, nearest first: the candidates
-    * among which a caller can choose by other evidence where geodesic coordinates are
-    * ambiguous (a torso's front and back lie at almost the same distances from every leaf).
-    * \param[in] k candidates per source row (fewer when the target has fewer rows)
-    * \param[out] indices source rows x min(k, target rows), row-major
-    * \param[out] distances the distances of eq. (6) to those candidates
-    * \throws KinematicsException as determineCorrespondences(), or when \a k < 1.
-    */
-  void
-  determineCandidates (int k, Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& indices,
-                       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>& distances);
-
   /** \brief Number of k-d trees built over target rows so far (one per setInputTarget()
     * that was searched, however many searches followed).
     */
@@ -142,6 +132,29 @@ private:
   std::unique_ptr<Tree> source_tree_;
   std::unique_ptr<Tree> target_tree_;
 };
+
+/** \brief Eq. (5) made robust to ambiguous coordinates: the points of a torso's or a limb's
+  * cross-section lie at almost the same distances from every leaf, so nearest coordinates
+  * alone let the match slide round the body from frame to frame. For each reference row v the
+  * match is the frame row t that minimises
+  *   |reference(v) - frame(t)|^2 / L + guess_weight |positions(t) - guess(v)|^2
+  * (L leaves: the squared coordinate distance per leaf, plus the squared distance from where
+  * the vertex is expected, e.g. its position in the neighbouring frame). Over all rows t, this
+  * is one exact nearest-neighbour search in R^(L+3) among the rows (x / sqrt (L),
+  * sqrt (guess_weight) p). With \a guess_weight 0 it is GeodesicCorrespondence's match.
+  * \param[in] reference the reference vertices' geodesic coordinates (N x L)
+  * \param[in] frame the target frame's geodesic coordinates (M x L)
+  * \param[in] positions the target frame's vertex positions (M rows)
+  * \param[in] guess where each reference vertex is expected in the target frame (N rows)
+  * \param[in] guess_weight weight of the squared distance from the guess
+  * \param[out] match the frame row of each reference row
+  * \param[out] distance eq. (6) of each match, |reference(v) - frame(match(v))|
+  * \throws KinematicsException on a size mismatch, a negative or non-finite weight, and as
+  * GeodesicCorrespondence.
+  */
+void
+matchNearGuess (const GeodesicCoordinates& reference, const GeodesicCoordinates& frame, const Vertices& positions,
+                const Vertices& guess, double guess_weight, Eigen::VectorXi& match, Eigen::VectorXd& distance);
 
 }  // namespace kinematics
 }  // namespace pcl
