@@ -61,14 +61,15 @@ TEST (JointPivot, RecoversTheCentreOfABallJoint)
     // Both parts move with the body (a shared shift and turn) and bend about the centre.
     const Eigen::Vector3d shift (normal (random), normal (random), normal (random));
     const Eigen::Matrix3d body = Eigen::AngleAxisd (0.3 * normal (random), Eigen::Vector3d (normal (random), normal (random), normal (random)).normalized ()).toRotationMatrix ();
-    const Eigen::Matrix3d bend = Eigen::AngleAxisd (0.5 * normal (random), Eigen::Vector3d (normal (random), normal (random), normal (random)).normalized ()).toRotationMatrix ();
+    // Bends about each axis in turn: a ball joint that moves every way.
+    const Eigen::Matrix3d bend = Eigen::AngleAxisd (0.4 + 0.2 * std::abs (normal (random)), Eigen::Vector3d::Unit (f % 3)).toRotationMatrix ();
     parts[0].push_back (rotationAbout (centre, body, shift));
     parts[1].push_back (rotationAbout (centre, body * bend, shift));
   }
-  // The prior (an area's centroid) lies near the joint; it biases the answer by about 1% of its
-  // distance, here 0.7 mm.
+  // Bends about every axis determine every direction: the prior (an area's centroid, near the
+  // joint) does not bias the answer.
   const Eigen::Vector3d pivot = fitJointPivot (parts, centre + Eigen::Vector3d (0.05, -0.03, 0.04));
-  EXPECT_LT ((pivot - centre).norm (), 1e-3);
+  EXPECT_LT ((pivot - centre).norm (), 1e-9);
   for (int f = 0; f < 12; ++f)
     EXPECT_LT ((pivotInFrame (parts, pivot, f) - parts[0][f].apply (centre)).norm (), 1e-3);
 }
@@ -87,7 +88,29 @@ TEST (JointPivot, AHingeTakesThePriorAlongItsAxisAndMotionlessPartsThePrior)
   const Eigen::Vector3d pivot = fitJointPivot (parts, prior);
   EXPECT_NEAR ((pivot - centre).dot (axis), 0.4, 1e-9);  // along the axis: the prior's
   const Eigen::Vector3d off_axis = (pivot - centre) - (pivot - centre).dot (axis) * axis;
-  EXPECT_LT (off_axis.norm (), 0.01 * 0.2);  // across it: the motion's
+  EXPECT_LT (off_axis.norm (), 1e-9);  // across it: the motion's
+
+  // The fitted motions of a real hinge wobble a little about other axes, with a little
+  // translation noise: the axis direction is then fixed by the noise alone and must still
+  // take the prior, while the motion keeps fixing the other two.
+  std::mt19937 random (11);
+  std::normal_distribution<double> noise (0.0, 1.0);
+  const Eigen::Vector3d across = axis.cross (Eigen::Vector3d::UnitZ ()).normalized ();
+  std::vector<std::vector<RigidMotion>> noisy (2);
+  for (int f = 0; f < 10; ++f)
+  {
+    noisy[0].push_back (RigidMotion ());
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd (0.1 * f, axis).toRotationMatrix () *
+                                 Eigen::AngleAxisd (0.004 * noise (random), across).toRotationMatrix ();
+    noisy[1].push_back (rotationAbout (centre, turn, 1e-3 * Eigen::Vector3d (noise (random), noise (random), noise (random))));
+  }
+  const Eigen::Vector3d noisy_pivot = fitJointPivot (noisy, prior);
+  EXPECT_NEAR ((noisy_pivot - centre).dot (axis), 0.4, 0.02);
+  const Eigen::Vector3d noisy_off_axis = (noisy_pivot - centre) - (noisy_pivot - centre).dot (axis) * axis;
+  EXPECT_LT (noisy_off_axis.norm (), 0.02);
+  // With every direction solved from the data, the noise moves it along the axis.
+  const Eigen::Vector3d unguarded = fitJointPivot (noisy, prior, 0.0);
+  EXPECT_GT (std::abs ((unguarded - centre).dot (axis) - 0.4), 0.05);
 
   std::vector<std::vector<RigidMotion>> still (2, std::vector<RigidMotion> (5));
   EXPECT_LT ((fitJointPivot (still, prior) - prior).norm (), 1e-9);

@@ -1,17 +1,17 @@
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 
-#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 namespace pcl {
 namespace kinematics {
 
 Eigen::Vector3d
 fitJointPivot (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& prior,
-               double prior_weight)
+               double min_relative_curvature)
 {
   if (parts.size () < 2)
     return prior;
-  // Normal equations of sum |D x + e|^2 with D = R_p - R_q, e = t_p - t_q.
+  // Normal equations N x = b of sum |D x + e|^2 with D = R_p - R_q, e = t_p - t_q.
   Eigen::Matrix3d normal = Eigen::Matrix3d::Zero ();
   Eigen::Vector3d rhs = Eigen::Vector3d::Zero ();
   for (std::size_t p = 0; p < parts.size (); ++p)
@@ -23,12 +23,17 @@ fitJointPivot (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::
         normal += d.transpose () * d;
         rhs -= d.transpose () * e;
       }
-  // The prior's weight follows the data's scale (the squared rotation angles), plus a tiny
-  // absolute term so that motionless parts give the prior instead of 0 / 0.
-  const double weight = prior_weight * normal.trace () / 3.0 + 1e-12;
-  normal += weight * Eigen::Matrix3d::Identity ();
-  rhs += weight * prior;
-  return normal.ldlt ().solve (rhs);
+  // Solve in the eigenbasis of N, starting from the prior: a direction whose curvature is a
+  // small fraction of the strongest one (a hinge's axis, where N's eigenvalue is 0 up to the
+  // noise of the fitted motions) is set by that noise, not by the motion, and keeps the prior.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen (normal);
+  const Eigen::Vector3d& curvature = eigen.eigenvalues ();  // ascending
+  const Eigen::Vector3d residual = rhs - normal * prior;
+  Eigen::Vector3d pivot = prior;
+  for (int i = 0; i < 3; ++i)
+    if (curvature[i] > 0.0 && curvature[i] >= min_relative_curvature * curvature[2])
+      pivot += eigen.eigenvectors ().col (i) * (eigen.eigenvectors ().col (i).dot (residual) / curvature[i]);
+  return pivot;
 }
 
 Eigen::Vector3d

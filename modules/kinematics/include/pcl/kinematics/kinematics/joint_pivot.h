@@ -17,17 +17,22 @@ namespace kinematics {
   * rotation when the ring is oblique or the flesh bulges.
   *
   * A hinge fixes the point only up to its axis, and a joint that did not move does not fix it at
-  * all; \a prior (the area's centroid) fills those directions, weighted by \a prior_weight times
-  * the mean curvature of the data term, so that it does not pull against real motion.
+  * all. In the eigenbasis of the normal equations, a direction whose curvature is below
+  * \a min_relative_curvature times the strongest one is left where \a prior (the area's
+  * centroid) puts it: along a hinge's axis the curvature is zero but for the noise of the
+  * fitted motions, which would otherwise place the pivot anywhere along the axis
+  * (doc/kinematics.md has what this did to the joint errors).
   * \param[in] parts parts[p][f]: the motion of part p from the reference frame to frame f; all
   *            parts have the same number of frames
   * \param[in] prior where the joint is when the motions say nothing
-  * \param[in] prior_weight relative weight of the prior
+  * \param[in] min_relative_curvature directions determined less well than this fraction of
+  *            the best-determined one take the prior (0: none unless exactly flat; 1: all but
+  *            the best)
   * \return the pivot in reference-frame coordinates (\a prior with fewer than two parts)
   */
 Eigen::Vector3d
 fitJointPivot (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& prior,
-               double prior_weight = 0.01);
+               double min_relative_curvature = 0.5);
 
 /** \brief Where the pivot \a x is in frame \a f: the mean of its images under every part's motion. */
 Eigen::Vector3d
