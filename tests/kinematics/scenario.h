@@ -2,10 +2,12 @@
 
 // Scaffolding for the Step III tests: Step II's output as the generator gives it directly.
 
+#include <pcl/kinematics/alignment/geodesic_aligner.h>
 #include <pcl/kinematics/common/aligned_interval.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +69,48 @@ makeScenario (const std::string& preset, std::uint64_t seed, double noise, int f
     s.tip_joints.push_back (j);
   }
   s.interval = interval;
+  return s;
+}
+
+/** As the pipeline sees it: frames re-triangulated independently (varying connectivity) and
+  * aligned by Step II (GeodesicAligner) as one interval, its leaves found by Step II; each leaf's
+  * tip joint is the ground-truth tip nearest it in the reference frame.
+  */
+inline Scenario
+makeAlignedScenario (const std::string& preset, std::uint64_t seed, double noise, int frames = kFrames)
+{
+  synthetic::ArticulatedBodyGenerator generator;
+  generator.setPreset (preset);
+  generator.setFrameCount (frames);
+  generator.setSeed (seed);
+  generator.setNoise (noise);
+  generator.setResolution (kResolution);
+  Scenario s;
+  generator.generate (s.sequence);
+  GeodesicAligner aligner;
+  aligner.setInputSequence (std::make_shared<const MeshSequence> (s.sequence.frames));
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+  s.interval = std::make_shared<AlignedInterval> (std::move (aligned.at (0)));
+  const Skeleton& gt = s.sequence.ground_truth;
+  const int ref = s.interval->reference_frame;
+  const TriangleMesh& reference = s.interval->frames[ref];
+  for (const Leaf& leaf : s.interval->leaves)
+  {
+    int nearest = -1;
+    double best = std::numeric_limits<double>::infinity ();
+    for (int j = 0; j < gt.jointCount (); ++j)
+      if (gt.joints[j].parent >= 0 && gt.children (j).empty ())
+      {
+        const double d = (*gt.positions[ref][j] - reference.vertex (leaf.reference_vertex)).norm ();
+        if (d < best)
+        {
+          best = d;
+          nearest = j;
+        }
+      }
+    s.tip_joints.push_back (nearest);
+  }
   return s;
 }
 

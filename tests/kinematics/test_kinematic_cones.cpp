@@ -1,5 +1,6 @@
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/kinematics/kinematic_cone_estimator.h>
+#include <pcl/kinematics/kinematics/kinematic_estimator.h>
 
 #include "scenario.h"
 
@@ -20,6 +21,7 @@ using namespace pcl::kinematics::synthetic;
 namespace {
 
 using pcl::kinematics::testing::kFrames;
+using pcl::kinematics::testing::makeAlignedScenario;
 using pcl::kinematics::testing::makeScenario;
 using pcl::kinematics::testing::nearestVertex;
 using pcl::kinematics::testing::Scenario;
@@ -239,6 +241,61 @@ INSTANTIATE_TEST_SUITE_P (
     ::testing::Values (BodyCase{ "human", 101, 0.0 }, BodyCase{ "human", 102, 0.005 },
                        BodyCase{ "quadruped", 103, 0.0 }, BodyCase{ "quadruped", 104, 0.005 },
                        BodyCase{ "octopus", 105, 0.0 }, BodyCase{ "octopus", 106, 0.005 }),
+    caseName);
+
+// Issue 5's bars as the pipeline meets them: frames re-triangulated independently and aligned
+// by Step II as one 24-frame interval, with the settings kinematic_estimate uses
+// (recommendedConeSettings (), theta_r = auto) and the same settings at theta_r = 1.2. Seeds
+// 111-116 were not used for anything else. Measured (bending limb joints in or within 2% of a
+// non-rigid area / inside cones; non-rigid areas within 3% of a joint / all):
+//                         leaves  theta_r  auto: joints  near     1.2: joints  near
+//   human 111 clean         4      1.85         6/10     7/14          10/10   0/5
+//   human 112 noisy         3      1.75         5/7      4/8            7/7    1/3
+//   quadruped 113 clean     6      1.8          8/17    11/15          14/17   4/7
+//   quadruped 114 noisy     6      1.5          5/17     4/16          17/17   3/7
+//   octopus 115 clean       9      1.75        21/24    24/32          23/24   8/11
+//   octopus 116 noisy       8      1.55        16/24    24/37          24/24   8/8
+// Neither bar holds. At 1.2 the merge-errors of Step II's output mostly exceed the threshold,
+// so whole cones become few long non-rigid areas: every joint lies in one, and their centroids
+// lie far from any joint. theta_r = auto cuts more, shorter areas: more of them near a joint,
+// but some joints fall between them (end to end it gives recall 0.72 against 0.29 for 1.2,
+// doc/kinematics.md). Step II also loses tips in these short intervals (3 and 4 of the human's
+// 5). The test asserts the range of theta_r = auto and a regression floor below the figures.
+class KinematicConesOnAlignedBodies : public ::testing::TestWithParam<BodyCase>
+{};
+
+TEST_P (KinematicConesOnAlignedBodies, MeasuredAgainstTheIssueBars)
+{
+  const BodyCase param = GetParam ();
+  const Scenario s = makeAlignedScenario (param.preset, param.seed, param.noise);
+  KinematicConeEstimator estimator = recommendedConeSettings ();
+  estimator.setInputInterval (s.interval);
+  KinematicConeResult automatic;
+  estimator.estimate (automatic);
+  estimator.setAutoMergeThreshold (false);
+  estimator.setMergeThreshold (1.2);
+  KinematicConeResult fixed;
+  estimator.estimate (fixed);
+  const Score a = score (s, automatic);
+  const Score f = score (s, fixed);
+  std::cout << "[ figures  ] " << caseName (::testing::TestParamInfo<BodyCase> (param, 0)) << " after Step II: "
+            << s.interval->leaves.size () << " leaves, theta_r auto = " << automatic.theta_r << ": joints "
+            << a.joints_found << "/" << a.joints << ", non-rigid near a joint " << a.non_rigid_near << "/"
+            << a.non_rigid << "; theta_r 1.2: joints " << f.joints_found << "/" << f.joints << ", non-rigid near "
+            << f.non_rigid_near << "/" << f.non_rigid << "\n  misses (auto):" << a.misses << "\n";
+  ASSERT_GE (a.joints, 6) << "too few articulated joints inside cones: the test would check little";
+  EXPECT_GE (automatic.theta_r, 1.0);
+  EXPECT_LE (automatic.theta_r, 2.0);
+  // Regression floor, not the issue's bars.
+  EXPECT_GE (a.joints_found, 0.25 * a.joints) << a.misses;
+  EXPECT_GE (a.non_rigid_near, 0.2 * a.non_rigid) << a.misses;
+}
+
+INSTANTIATE_TEST_SUITE_P (
+    Bodies, KinematicConesOnAlignedBodies,
+    ::testing::Values (BodyCase{ "human", 111, 0.0 }, BodyCase{ "human", 112, 0.005 },
+                       BodyCase{ "quadruped", 113, 0.0 }, BodyCase{ "quadruped", 114, 0.005 },
+                       BodyCase{ "octopus", 115, 0.0 }, BodyCase{ "octopus", 116, 0.005 }),
     caseName);
 
 TEST (KinematicConeEstimator, PaperDefaultsGiveConsistentConesLabelsAndOverlaps)
