@@ -247,9 +247,11 @@ TEST_F (KinematicEstimate, ShortRealCaptureRunsToTheEndWithFiveTips)
   const auto run = estimate ("--input " + data_dir.string () + " --output " + out.string ());
   ASSERT_EQ (run.exit_code, 0) << run.err;
   const Skeleton estimate = io::readSkeleton ((out / "skeleton.json").string ());
+  // Tips are the tree's leaves: joints with a parent and no child (a root with one child, as
+  // rigs often have, is no tip).
   int tips = 0;
   for (int j = 0; j < estimate.jointCount (); ++j)
-    tips += estimate.degree (j) == 1 ? 1 : 0;
+    tips += estimate.joints[j].parent >= 0 && estimate.children (j).empty () ? 1 : 0;
   EXPECT_EQ (tips, 5);
   EXPECT_GT (estimate.jointCount (), tips);
 }
