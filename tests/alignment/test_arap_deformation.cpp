@@ -94,6 +94,32 @@ bend (const Eigen::RowVector3d& p, double height, double theta)
   return Eigen::RowVector3d (p.x (), rho + moved.x (), moved.y ());
 }
 
+/** A 3-long open cylinder whose two bottom rings stay and whose two top rings are bent by
+  * \a theta as an arc would bend them: the handles and their targets. */
+struct BentCylinder
+{
+  static constexpr double height = 3.0;
+  TriangleMesh mesh;
+  std::vector<int> handles;
+  Vertices targets;
+};
+
+BentCylinder
+bentCylinder (double theta)
+{
+  const int segments = 24;
+  const int rings = 40;
+  BentCylinder c;
+  c.mesh = synthetic::makeOpenCylinder (0.25, BentCylinder::height, segments, rings);
+  for (int r : {0, 1, rings - 1, rings})
+    for (int s = 0; s < segments; ++s)
+      c.handles.push_back (r * segments + s);
+  c.targets.resize (static_cast<Eigen::Index> (c.handles.size ()), 3);
+  for (std::size_t k = 0; k < c.handles.size (); ++k)
+    c.targets.row (k) = bend (c.mesh.vertices ().row (c.handles[k]), BentCylinder::height, theta);
+  return c;
+}
+
 }  // namespace
 
 // --- rotation fit -------------------------------------------------------------------------
@@ -256,19 +282,12 @@ TEST (ArapDeformation, AFewRigidlyMovedConstraintsCarryTheWholeMesh)
 
 TEST (ArapDeformation, BendingACylinderPreservesEdgeLengthsUnlikeLinearEditing)
 {
-  const int segments = 24;
-  const int rings = 40;
-  const double height = 3.0;
-  const TriangleMesh mesh = synthetic::makeOpenCylinder (0.25, height, segments, rings);
-  // The two bottom rings stay, the two top rings are bent by 90 degrees as an arc would be.
-  std::vector<int> handles;
-  for (int r : {0, 1, rings - 1, rings})
-    for (int s = 0; s < segments; ++s)
-      handles.push_back (r * segments + s);
   const double theta = M_PI / 2.0;
-  Vertices targets (static_cast<Eigen::Index> (handles.size ()), 3);
-  for (std::size_t k = 0; k < handles.size (); ++k)
-    targets.row (k) = bend (mesh.vertices ().row (handles[k]), height, theta);
+  const BentCylinder c = bentCylinder (theta);
+  const TriangleMesh& mesh = c.mesh;
+  const std::vector<int>& handles = c.handles;
+  const Vertices& targets = c.targets;
+  const double height = BentCylinder::height;
 
   ArapDeformation arap;
   arap.setInputMesh (std::make_shared<TriangleMesh> (mesh));
@@ -421,20 +440,13 @@ TEST (ArapDeformation, AWarmStartChangesNothingButTheStartingRotations)
 {
   // Three warm-started calls of 10 iterations, each from the last output, retrace one call of
   // 30: the local step refits every rotation, the warm start only seeds it.
-  const int segments = 24;
-  const int rings = 40;
-  const double height = 3.0;
-  const TriangleMesh mesh = synthetic::makeOpenCylinder (0.25, height, segments, rings);
-  std::vector<int> handles;
-  for (int r : {0, 1, rings - 1, rings})
-    for (int s = 0; s < segments; ++s)
-      handles.push_back (r * segments + s);
-  Vertices targets (static_cast<Eigen::Index> (handles.size ()), 3);
-  for (std::size_t k = 0; k < handles.size (); ++k)
-    targets.row (k) = bend (mesh.vertices ().row (handles[k]), height, M_PI / 2.0);
+  const BentCylinder c = bentCylinder (M_PI / 2.0);
+  const TriangleMesh& mesh = c.mesh;
+  const Vertices& targets = c.targets;
+  const double height = BentCylinder::height;
   ArapDeformation once;
   once.setInputMesh (std::make_shared<TriangleMesh> (mesh));
-  once.setConstraintVertices (handles);
+  once.setConstraintVertices (c.handles);
   once.setConstraintWeight (100.0);
   EXPECT_FALSE (once.getWarmStart ());
   ArapDeformation warm = once;
