@@ -53,6 +53,7 @@ struct Options
   int arap_iterations = GeodesicAligner ().getArapIterations ();
   double constraint_weight = GeodesicAligner ().getConstraintWeight ();
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
+  int max_bridged_frames = GeodesicAligner ().getMaxBridgedFrames ();
   double guess_weight = GeodesicAligner ().getGuessWeight ();
   // Step III
   apps::KinematicsStageOptions cones;
@@ -183,6 +184,7 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   aligner.setArapIterations (options.arap_iterations);
   aligner.setConstraintWeight (options.constraint_weight);
   aligner.setRefinementRounds (options.refinement_rounds);
+  aligner.setMaxBridgedFrames (options.max_bridged_frames);
   aligner.setGuessWeight (options.guess_weight);
   aligner.setThreads (options.threads);
   aligner.setProgressCallback (bar.callback ());
@@ -206,6 +208,7 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
                                      {"arap_iterations", options.arap_iterations},
                                      {"constraint_weight", options.constraint_weight},
                                      {"refinement_rounds", options.refinement_rounds},
+                                     {"max_bridged_frames", options.max_bridged_frames},
                                      {"guess_weight", options.guess_weight}};
   nlohmann::json section;
   section["folder"] = "aligned";
@@ -368,6 +371,12 @@ main (int argc, char** argv)
       ->group (step2);
   app.add_option ("--constraint-weight", options.constraint_weight, "ARAP constraint weight lambda")
       ->check (CLI::Range (1e-9, 1e9))
+      ->capture_default_str ()
+      ->group (step2);
+  app.add_option ("--max-bridged-frames", options.max_bridged_frames,
+                  "Longest run of frames a leaf is followed by its nearest vertex where no leaf candidate matches "
+                  "it (eq. 3); 0: the paper's tracking, which drops the leaf")
+      ->check (CLI::Range (0, 1000))
       ->capture_default_str ()
       ->group (step2);
   app.add_option ("--refinement-rounds", options.refinement_rounds, "Closest-point ARAP rounds after the geodesic one")

@@ -207,6 +207,22 @@ TEST (TrackLeaves, MutualNearestWithAgreeingNormals)
   const std::vector<LeafTrack> mirror_tracks = trackLeaves (mirror_frames, {{top}, {bottom}});
   ASSERT_EQ (mirror_tracks.size (), 1u);
   EXPECT_EQ (mirror_tracks[0].lost_at, 1);
+
+  // Bridged: where its candidate is missing (frame 2) the top leaf takes the vertex nearest to
+  // its last one, and the candidate that comes back in frame 3 continues the track.
+  const std::vector<const TriangleMesh*> four = {&sphere, &moved, &moved, &moved};
+  const std::vector<LeafTrack> bridged = trackLeaves (four, {{top, bottom}, {top, bottom}, {bottom}, {top, bottom}}, {}, 1);
+  ASSERT_EQ (bridged.size (), 2u);
+  EXPECT_EQ (bridged[0].lost_at, -1);
+  EXPECT_EQ (bridged[0].vertices, (std::vector<int>{top, top, top, top}));
+  EXPECT_EQ (bridged[0].bridged, (std::vector<int>{2}));
+  EXPECT_TRUE (bridged[1].bridged.empty ());
+  // A gap longer than the bridge loses the leaf at the first frame beyond the bridge.
+  const std::vector<const TriangleMesh*> five = {&sphere, &moved, &moved, &moved, &moved};
+  const std::vector<LeafTrack> too_long =
+      trackLeaves (five, {{top, bottom}, {top, bottom}, {bottom}, {bottom}, {top, bottom}}, {}, 1);
+  EXPECT_EQ (too_long[0].lost_at, 3);
+  EXPECT_THROW (trackLeaves (four, {{top}, {top}, {top}, {top}}, {}, -1), KinematicsException);
 }
 
 // --- the aligner ---------------------------------------------------------------------------
@@ -373,7 +389,7 @@ TEST (GeodesicAligner, SharedConnectivityIsPassedThrough)
   EXPECT_EQ (reports.back ().done, reports.back ().total);
 }
 
-TEST (GeodesicAligner, ALeafLostMidIntervalIsReportedAndDropped)
+TEST (GeodesicAligner, ALeafMissingMidIntervalIsBridgedOrDroppedAndReported)
 {
   // In frame 3 the least prominent leaf's extremity is turned into a valley: mu above the
   // saddle where that extremity joins the rest is mirrored below it, so the tip is no local
@@ -406,17 +422,26 @@ TEST (GeodesicAligner, ALeafLostMidIntervalIsReportedAndDropped)
       mu[3][v] = raw_saddle - (mu[3][v] - raw_saddle);
   LeafDetector ().detect (frame, mu[3], leaves);
   ASSERT_EQ (leaves.size (), 4u);
+  const auto reports = [] (const AlignedInterval& interval, const std::string& text) {
+    return std::any_of (interval.warnings.begin (), interval.warnings.end (),
+                        [&] (const std::string& w) { return w.find (text) != std::string::npos; });
+  };
   GeodesicAligner aligner;
   aligner.setInputSequence (input);
   aligner.setMu (mu);
   std::vector<AlignedInterval> aligned;
+  // By default the leaf is bridged over the frame, kept, and the report says so.
+  aligner.align (aligned);
+  ASSERT_EQ (aligned.size (), 1u);
+  EXPECT_EQ (aligned[0].leaves.size (), 5u);
+  EXPECT_TRUE (reports (aligned[0], "bridged over 1 frames (first: frame 3)"));
+  EXPECT_EQ (aligned[0].frames.size (), 6);
+  // The paper's tracking loses it at frame 3 and drops it from the interval.
+  aligner.setMaxBridgedFrames (0);
   aligner.align (aligned);
   ASSERT_EQ (aligned.size (), 1u);
   EXPECT_EQ (aligned[0].leaves.size (), 4u);
-  bool reported = false;
-  for (const std::string& warning : aligned[0].warnings)
-    reported = reported || warning.find ("lost at frame 3") != std::string::npos;
-  EXPECT_TRUE (reported);
+  EXPECT_TRUE (reports (aligned[0], "lost at frame 3"));
   EXPECT_EQ (aligned[0].frames.size (), 6);
 }
 
@@ -475,6 +500,7 @@ TEST (GeodesicAligner, RejectsBadInput)
   EXPECT_THROW (aligner.setRefinementRounds (-1), KinematicsException);
   EXPECT_THROW (aligner.setTrackingProminenceRatio (0.0), KinematicsException);
   EXPECT_THROW (aligner.setGuessWeight (-1.0), KinematicsException);
+  EXPECT_THROW (aligner.setMaxBridgedFrames (-1), KinematicsException);
   EXPECT_THROW (aligner.setGuessWeight (std::nan ("")), KinematicsException);
 }
 

@@ -29,6 +29,15 @@ GeodesicAligner::setTrackingProminenceRatio (double ratio)
 }
 
 void
+GeodesicAligner::setMaxBridgedFrames (int frames)
+{
+  if (frames < 0)
+    throw KinematicsException ("GeodesicAligner: the longest bridge cannot be negative, not " +
+                               std::to_string (frames) + " frames");
+  max_bridged_ = frames;
+}
+
+void
 GeodesicAligner::setArapIterations (int iterations)
 {
   if (iterations < 1)
@@ -237,7 +246,7 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
     candidates.push_back (std::move (vertices));
     normals.push_back (std::move (tip_normals));
   }
-  const std::vector<LeafTrack> tracks = trackLeaves (frames, candidates, normals);
+  const std::vector<LeafTrack> tracks = trackLeaves (frames, candidates, normals, max_bridged_);
   for (const LeafTrack& track : tracks)
   {
     if (track.lost_at >= 0)
@@ -246,9 +255,20 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
       std::ostringstream message;
       message << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " ("
               << p.x () << ", " << p.y () << ", " << p.z () << ") lost at " << frameName (interval.begin + track.lost_at)
-              << " (no mutual nearest leaf with an agreeing normal, eq. 3); dropped from the interval";
+              << " (no mutual nearest leaf with an agreeing normal, eq. 3, for more than " << max_bridged_
+              << " frames in a row); dropped from the interval";
       result.warnings.push_back (message.str ());
       continue;
+    }
+    if (!track.bridged.empty ())
+    {
+      const Eigen::Vector3d p = sequence[interval.begin].vertex (track.vertices.front ());
+      std::ostringstream message;
+      message << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " ("
+              << p.x () << ", " << p.y () << ", " << p.z () << ") bridged over " << track.bridged.size ()
+              << " frames (first: " << frameName (interval.begin + track.bridged.front ())
+              << ") where no leaf matched it by eq. (3)";
+      result.warnings.push_back (message.str ());
     }
     Leaf leaf;
     leaf.reference_vertex = track.vertices[reference_offset];

@@ -177,8 +177,11 @@ LeafDetector::detect (const TriangleMesh& mesh, const Eigen::VectorXd& mu, std::
 // Eq. (3): mutual nearest leaves of consecutive frames with agreeing normals.
 std::vector<LeafTrack>
 trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<std::vector<int>>& leaves,
-             const std::vector<std::vector<Eigen::Vector3d>>& normals)
+             const std::vector<std::vector<Eigen::Vector3d>>& normals, int max_bridged)
 {
+  if (max_bridged < 0)
+    throw KinematicsException ("trackLeaves: the longest bridge cannot be negative, not " +
+                               std::to_string (max_bridged) + " frames");
   if (frames.size () != leaves.size ())
     throw KinematicsException ("trackLeaves: " + std::to_string (frames.size ()) + " frames but " +
                                std::to_string (leaves.size ()) + " leaf sets");
@@ -207,7 +210,7 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
   std::vector<Eigen::Vector3d> track_normals;
   for (std::size_t k = 0; k < leaves[0].size (); ++k)
   {
-    tracks.push_back ({{leaves[0][k]}, -1});
+    tracks.push_back ({{leaves[0][k]}, -1, {}});
     track_normals.push_back (normalOf (0, k));
   }
 
@@ -227,6 +230,7 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
     return best;
   };
 
+  std::vector<int> bridge_length (tracks.size (), 0);  // frames bridged in a row, per track
   for (std::size_t t = 0; t + 1 < frames.size (); ++t)
   {
     const TriangleMesh& now = *frames[t];
@@ -252,6 +256,15 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
       {
         track.vertices.push_back (leaves[t + 1][m]);
         track_normals[alive[a]] = normalOf (t + 1, static_cast<std::size_t> (m));
+        bridge_length[alive[a]] = 0;
+      }
+      else if (bridge_length[alive[a]] < max_bridged)
+      {
+        ++bridge_length[alive[a]];
+        Eigen::Index closest = 0;
+        (next.vertices ().rowwise () - now.vertex (n).transpose ()).rowwise ().squaredNorm ().minCoeff (&closest);
+        track.vertices.push_back (static_cast<int> (closest));
+        track.bridged.push_back (static_cast<int> (t + 1));
       }
       else
         track.lost_at = static_cast<int> (t + 1);

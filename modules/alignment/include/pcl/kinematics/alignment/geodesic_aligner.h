@@ -153,6 +153,18 @@ public:
   double
   getTrackingProminenceRatio () const { return tracking_ratio_; }
 
+  /** \brief Longest run of frames a leaf is bridged over where eq. (3) finds no match for it
+    * (default 6; 0: the paper's tracking, which drops the leaf from the interval at the first
+    * such frame). See trackLeaves; the report says which leaves were bridged.
+    * \throws KinematicsException when negative.
+    */
+  void
+  setMaxBridgedFrames (int frames);
+
+  /** \brief Longest run of bridged frames (default 6). */
+  int
+  getMaxBridgedFrames () const { return max_bridged_; }
+
   /** \brief ARAP local/global iterations per frame with the geodesic matches (default 10).
     * \throws KinematicsException when below 1.
     */
@@ -265,6 +277,7 @@ private:
   MuFunction mu_function_;
   LeafDetector detector_;
   double tracking_ratio_ = 0.25;
+  int max_bridged_ = 6;
   int arap_iterations_ = 10;
   double constraint_weight_ = 0.03;
   int refinement_rounds_ = 16;

@@ -110,20 +110,35 @@ struct LeafTrack
     * it was tracked through all of them.
     */
   int lost_at = -1;
+  /** \brief The frames (indices into the given frames) it was bridged over: where no
+    * candidate matched it, its vertex is the vertex nearest to its position in the frame
+    * before (see trackLeaves).
+    */
+  std::vector<int> bridged;
 };
 
 /** \brief Eq. (3): tracks \a leaves[0] frame to frame through \a frames by mutual nearest
   * neighbours in Euclidean space between L(t) and L(t+1), with agreeing normals
   * (n(t) . n(t+1) > 0), propagated from the first frame.
+  *
+  * Beyond the paper, a track that finds no such match is bridged for up to \a max_bridged
+  * frames in a row: its vertex in the next frame is the one nearest to its vertex in this
+  * frame (the frame rate is high, so a tip moves little), and the next frame's candidates are
+  * tried again from there. A tip's maximum of mu often jumps for a few frames to the other end
+  * of its extremity (heel to toe, the top of the head to its back), where the normal of eq. (3)
+  * points the other way; the paper then drops the leaf, and the whole limb, for the interval.
   * \param[in] frames the meshes of consecutive frames
   * \param[in] leaves leaves[t]: the leaf vertices of frames[t] (their candidates)
   * \param[in] normals normals[t][k]: the normal n of leaves[t][k]; empty: the vertex normals
+  * \param[in] max_bridged longest run of frames a track is bridged over (0: the paper's
+  *            tracking, lost at the first frame without a match)
   * \return one track per leaf of the first frame (lost ones included, see LeafTrack::lost_at)
-  * \throws KinematicsException when the sizes disagree or a vertex is out of range.
+  * \throws KinematicsException when the sizes disagree, a vertex is out of range or
+  * \a max_bridged is negative.
   */
 std::vector<LeafTrack>
 trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<std::vector<int>>& leaves,
-             const std::vector<std::vector<Eigen::Vector3d>>& normals = {});
+             const std::vector<std::vector<Eigen::Vector3d>>& normals = {}, int max_bridged = 0);
 
 }  // namespace kinematics
 }  // namespace pcl
