@@ -249,6 +249,20 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   const std::vector<LeafTrack> tracks = trackLeaves (frames, candidates, normals, max_bridged_);
   for (const LeafTrack& track : tracks)
   {
+    // A bridged vertex only follows the tip approximately: it cannot be the reference's leaf,
+    // which the cones of Step III start from.
+    const bool bridged_at_reference =
+        std::find (track.bridged.begin (), track.bridged.end (), reference_offset) != track.bridged.end ();
+    if (bridged_at_reference)
+    {
+      const Eigen::Vector3d p = sequence[interval.begin].vertex (track.vertices.front ());
+      std::ostringstream message;
+      message << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " ("
+              << p.x () << ", " << p.y () << ", " << p.z () << ") has no match by eq. (3) in the reference "
+              << frameName (result.reference_frame) << "; dropped from the interval";
+      result.warnings.push_back (message.str ());
+      continue;
+    }
     if (track.lost_at >= 0)
     {
       const Eigen::Vector3d p = sequence[interval.begin].vertex (track.vertices.front ());

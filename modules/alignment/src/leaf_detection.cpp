@@ -231,6 +231,8 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
   };
 
   std::vector<int> bridge_length (tracks.size (), 0);  // frames bridged in a row, per track
+  // Per track, its tip's motion over the last frame both ends of which were matched.
+  std::vector<Eigen::Vector3d> velocity (tracks.size (), Eigen::Vector3d::Zero ());
   for (std::size_t t = 0; t + 1 < frames.size (); ++t)
   {
     const TriangleMesh& now = *frames[t];
@@ -256,13 +258,18 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
       {
         track.vertices.push_back (leaves[t + 1][m]);
         track_normals[alive[a]] = normalOf (t + 1, static_cast<std::size_t> (m));
+        if (bridge_length[alive[a]] == 0)
+          velocity[alive[a]] = next.vertex (leaves[t + 1][m]) - now.vertex (n);
         bridge_length[alive[a]] = 0;
       }
       else if (bridge_length[alive[a]] < max_bridged)
       {
+        // Where the tip would be had it kept its last velocity (a fast foot would otherwise
+        // leave the nearest vertex behind on its side).
         ++bridge_length[alive[a]];
+        const Eigen::Vector3d predicted = now.vertex (n) + velocity[alive[a]];
         Eigen::Index closest = 0;
-        (next.vertices ().rowwise () - now.vertex (n).transpose ()).rowwise ().squaredNorm ().minCoeff (&closest);
+        (next.vertices ().rowwise () - predicted.transpose ()).rowwise ().squaredNorm ().minCoeff (&closest);
         track.vertices.push_back (static_cast<int> (closest));
         track.bridged.push_back (static_cast<int> (t + 1));
       }

@@ -36,9 +36,13 @@ struct LocalJoint
   std::vector<Eigen::Vector3d> positions;
   /** The joint of the whole sequence it was identified with. */
   int global = -1;
-  /** For a tip, its cone's track (KinematicCone::track, shared by the matched cones of one
-    * extremity across intervals); -1 otherwise. */
+  /** The track (KinematicCone::track, shared by the matched cones of one extremity across
+    * intervals) of the cone it is the tip of, or whose non-rigid area it is; -1 for a joint of
+    * the cylinders alone. */
   int track = -1;
+  /** For a joint of a cone, the geodesic distance from the cone's leaf to its area (the mean
+    * over its vertices of their annulus' middle); NaN otherwise. */
+  double along_cone = std::numeric_limits<double>::quiet_NaN ();
   /** How far its neighbouring rigid areas turn against each other over the interval
     * (bendAngle); infinity where there are fewer than two. */
   double bend = std::numeric_limits<double>::infinity ();
@@ -143,6 +147,40 @@ bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
       bend = std::max (bend, percentile (angles, 0.9));
     }
   return bend;
+}
+
+/** Sets LocalJoint::track and along_cone of each joint of \a partial (one per non-rigid area
+  * group, numbered by SurfaceArea::joint) that lies on a cone: the place along its extremity
+  * by which intervals that moved far apart are still told the same joint (identifyJoints). */
+void
+placeOnCones (const IntervalCones& cones, const std::vector<SurfaceArea>& areas, PartialStructure& partial)
+{
+  for (const SurfaceArea& area : areas)
+  {
+    if (area.joint < 0 || area.chain_kind != ChainKind::Cone || area.chain < 0 ||
+        area.chain >= static_cast<int> (cones.cones.size ()))
+      continue;
+    LocalJoint& joint = partial.joints[area.joint];
+    if (joint.track >= 0)
+      continue;  // the first cone area of a joint places it
+    const KinematicCone& cone = cones.cones[area.chain];
+    std::map<int, int> annulus_of;
+    for (std::size_t k = 0; k < cone.cone.annuli.size (); ++k)
+      for (int v : cone.cone.annuli[k])
+        annulus_of.emplace (v, static_cast<int> (k));
+    double sum = 0.0;
+    int count = 0;
+    for (int v : area.vertices)
+      if (const auto found = annulus_of.find (v); found != annulus_of.end ())
+      {
+        sum += (found->second + 0.5) * cone.cone.width;
+        ++count;
+      }
+    if (count == 0 || cone.track < 0)
+      continue;
+    joint.track = cone.track;
+    joint.along_cone = sum / count;
+  }
 }
 
 /** \a pivot, moved onto the smallest ball about \a centroid that holds the area's \a vertices
@@ -325,7 +363,9 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     std::vector<Eigen::Vector3d> centroids = centroidTrack (interval, joint_vertices[j]);
     if (rigid_neighbours[j].size () < 2)
     {
-      partial.joints.push_back ({false, std::move (centroids), -1, -1});
+      LocalJoint joint;
+      joint.positions = std::move (centroids);
+      partial.joints.push_back (std::move (joint));
       continue;
     }
     std::vector<std::vector<RigidMotion>> motions;
@@ -344,6 +384,8 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     joint.bend = bendAngle (motions);
     partial.joints.push_back (std::move (joint));
   }
+
+  placeOnCones (cones, areas, partial);
 
   removeStiffJoints (partial, joint_vertices, areas, min_bend);
 
@@ -381,17 +423,23 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
 struct GlobalJoint
 {
   bool tip = false;
+  /** As LocalJoint::track and along_cone, from the last interval that measured it. */
   int track = -1;
+  double along_cone = std::numeric_limits<double>::quiet_NaN ();
   /** The last frame it was measured in, and where. */
   int last_frame = -1;
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero ();
 };
 
 /** Section 6.3.2's integration across intervals: each joint of \a partial (interval starting
-  * at \a begin) is identified with a joint of the earlier intervals: a tip with the tip of its
-  * cone's track, any other joint with the joint whose last known position is nearest to it at
-  * the interval's first frame, within \a radius and of the same kind, each at most once; the
-  * others become new joints. Fills LocalJoint::global. */
+  * at \a begin) is identified with a joint of the earlier intervals, each at most once, nearest
+  * first; the others become new joints. Fills LocalJoint::global.
+  * - A tip is the tip of its cone's track: Step III.i matched the cones across the boundary.
+  * - Another joint is the joint of the same kind whose last known position is within \a radius
+  *   of its position at the interval's first frame, or (beyond the paper) which lies on a cone
+  *   of the same track within \a radius of the same geodesic distance from the leaf. The
+  *   second holds however far the body moved between the intervals: a contact interval that
+  *   misses a joint leaves a gap of many frames between the two that measured it. */
 void
 identifyJoints (PartialStructure& partial, int begin, double radius, std::vector<GlobalJoint>& global)
 {
@@ -400,10 +448,9 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
     double distance;
     int local, global;
   };
-  // A tip is the tip of its cone's track: Step III.i matched the cones across the boundary.
   std::vector<bool> taken (global.size (), false);
   for (LocalJoint& joint : partial.joints)
-    for (std::size_t g = 0; g < global.size () && joint.track >= 0; ++g)
+    for (std::size_t g = 0; g < global.size () && joint.tip && joint.track >= 0; ++g)
       if (global[g].tip && global[g].track == joint.track && !taken[g])
       {
         joint.global = static_cast<int> (g);
@@ -411,13 +458,19 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
       }
   std::vector<Candidate> candidates;
   for (std::size_t l = 0; l < partial.joints.size (); ++l)
+  {
+    const LocalJoint& joint = partial.joints[l];
     for (std::size_t g = 0; g < global.size (); ++g)
-      if (global[g].tip == partial.joints[l].tip && global[g].last_frame < begin && partial.joints[l].global < 0)
-      {
-        const double d = (global[g].last_position - partial.joints[l].positions.front ()).norm ();
-        if (d <= radius)
-          candidates.push_back ({d, static_cast<int> (l), static_cast<int> (g)});
-      }
+    {
+      if (global[g].tip != joint.tip || global[g].last_frame >= begin || joint.global >= 0)
+        continue;
+      double d = (global[g].last_position - joint.positions.front ()).norm ();
+      if (joint.track >= 0 && global[g].track == joint.track)
+        d = std::min (d, std::abs (global[g].along_cone - joint.along_cone));
+      if (d <= radius)
+        candidates.push_back ({d, static_cast<int> (l), static_cast<int> (g)});
+    }
+  }
   std::sort (candidates.begin (), candidates.end (),
              [] (const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   for (const Candidate& c : candidates)
@@ -431,10 +484,13 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
     if (joint.global < 0)
     {
       joint.global = static_cast<int> (global.size ());
-      global.push_back ({joint.tip, joint.track, -1, Eigen::Vector3d::Zero ()});
+      global.push_back ({joint.tip});
     }
-    global[joint.global].last_frame = begin + static_cast<int> (joint.positions.size ()) - 1;
-    global[joint.global].last_position = joint.positions.back ();
+    GlobalJoint& g = global[joint.global];
+    g.track = joint.track;
+    g.along_cone = joint.along_cone;
+    g.last_frame = begin + static_cast<int> (joint.positions.size ()) - 1;
+    g.last_position = joint.positions.back ();
   }
 }
 
