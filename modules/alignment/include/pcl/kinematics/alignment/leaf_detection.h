@@ -111,8 +111,8 @@ struct LeafTrack
     */
   int lost_at = -1;
   /** \brief The frames (indices into the given frames) it was bridged over: where no
-    * candidate matched it, its vertex is the vertex nearest to its position in the frame
-    * before (see trackLeaves).
+    * candidate matched it, its vertex is the vertex nearest to its predicted position (see
+    * trackLeaves).
     */
   std::vector<int> bridged;
 };
@@ -122,9 +122,9 @@ struct LeafTrack
   * (n(t) . n(t+1) > 0), propagated from the first frame.
   *
   * Beyond the paper, a track that finds no such match is bridged for up to \a max_bridged
-  * frames in a row: its vertex in the next frame is the one nearest to its vertex in this
-  * frame (the frame rate is high, so a tip moves little), and the next frame's candidates are
-  * tried again from there. A tip's maximum of mu often jumps for a few frames to the other end
+  * frames in a row: its vertex in the next frame is the one nearest to where its vertex in
+  * this frame moves with the tip's last matched velocity (the frame rate is high, so a tip
+  * moves little and smoothly), and the next frame's candidates are tried again from there. A tip's maximum of mu often jumps for a few frames to the other end
   * of its extremity (heel to toe, the top of the head to its back), where the normal of eq. (3)
   * points the other way; the paper then drops the leaf, and the whole limb, for the interval.
   * \param[in] frames the meshes of consecutive frames
