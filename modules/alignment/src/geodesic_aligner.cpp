@@ -249,41 +249,33 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   const std::vector<LeafTrack> tracks = trackLeaves (frames, candidates, normals, max_bridged_);
   for (const LeafTrack& track : tracks)
   {
-    // A bridged vertex only follows the tip approximately: it cannot be the reference's leaf,
-    // which the cones of Step III start from.
-    const bool bridged_at_reference =
-        std::find (track.bridged.begin (), track.bridged.end (), reference_offset) != track.bridged.end ();
-    if (bridged_at_reference)
-    {
+    // "leaf at vertex V of frame F (x, y, z)": a track is named by where it starts.
+    const auto describe = [&] {
       const Eigen::Vector3d p = sequence[interval.begin].vertex (track.vertices.front ());
-      std::ostringstream message;
-      message << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " ("
-              << p.x () << ", " << p.y () << ", " << p.z () << ") has no match by eq. (3) in the reference "
-              << frameName (result.reference_frame) << "; dropped from the interval";
-      result.warnings.push_back (message.str ());
-      continue;
-    }
+      std::ostringstream text;
+      text << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " (" << p.x ()
+           << ", " << p.y () << ", " << p.z () << ")";
+      return text.str ();
+    };
     if (track.lost_at >= 0)
     {
-      const Eigen::Vector3d p = sequence[interval.begin].vertex (track.vertices.front ());
-      std::ostringstream message;
-      message << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " ("
-              << p.x () << ", " << p.y () << ", " << p.z () << ") lost at " << frameName (interval.begin + track.lost_at)
-              << " (no mutual nearest leaf with an agreeing normal, eq. 3, for more than " << max_bridged_
-              << " frames in a row); dropped from the interval";
-      result.warnings.push_back (message.str ());
+      result.warnings.push_back (describe () + " lost at " + frameName (interval.begin + track.lost_at) +
+                                 " (no mutual nearest leaf with an agreeing normal, eq. 3, for more than " +
+                                 std::to_string (max_bridged_) + " frames in a row); dropped from the interval");
+      continue;
+    }
+    // A bridged vertex only follows the tip approximately: it cannot be the reference's leaf,
+    // which the cones of Step III start from.
+    if (std::find (track.bridged.begin (), track.bridged.end (), reference_offset) != track.bridged.end ())
+    {
+      result.warnings.push_back (describe () + " has no match by eq. (3) in the reference " +
+                                 frameName (result.reference_frame) + "; dropped from the interval");
       continue;
     }
     if (!track.bridged.empty ())
-    {
-      const Eigen::Vector3d p = sequence[interval.begin].vertex (track.vertices.front ());
-      std::ostringstream message;
-      message << "leaf at vertex " << track.vertices.front () << " of " << frameName (interval.begin) << " ("
-              << p.x () << ", " << p.y () << ", " << p.z () << ") bridged over " << track.bridged.size ()
-              << " frames (first: " << frameName (interval.begin + track.bridged.front ())
-              << ") where no leaf matched it by eq. (3)";
-      result.warnings.push_back (message.str ());
-    }
+      result.warnings.push_back (describe () + " bridged over " + std::to_string (track.bridged.size ()) +
+                                 " frames (first: " + frameName (interval.begin + track.bridged.front ()) +
+                                 ") where no leaf matched it by eq. (3)");
     Leaf leaf;
     leaf.reference_vertex = track.vertices[reference_offset];
     leaf.track = track.vertices;
