@@ -20,7 +20,8 @@ namespace kinematics {
   *
   * For every interval: leaves (local maxima of mu, LeafDetector) in every frame, tracked from
   * the first frame by eq. (3) (trackLeaves); the interval keeps the leaves tracked through all
-  * of its frames. Geodesic coordinates of every vertex of every frame (eq. (4),
+  * of its frames (bridged, beyond the paper, over up to getMaxBridgedFrames () frames in a row
+  * where no candidate matches them). Geodesic coordinates of every vertex of every frame (eq. (4),
   * geodesicCoordinates: one fast-marching solve per leaf and frame). The middle frame is the
   * reference (5.3); each reference vertex is matched to the vertex of every other frame with
   * the nearest geodesic coordinates (eqs. (5)-(6), GeodesicCorrespondence), and the reference
@@ -48,8 +49,9 @@ namespace kinematics {
   *   interval);
   * - getRefinementRounds () ICP-like rounds follow: the targets become the closest points of
   *   the target surface to the current result (SurfaceProjection::projectFrom, warm-started
-  *   from the previous round), and ARAP runs again from it; many short rounds (16 of one
-  *   iteration) do better than a few long ones at the same cost;
+  *   from the previous round), and ARAP runs again from it, its rotations warm-started from
+  *   the last round's; many short rounds (16 of one iteration) do better than a few long ones
+  *   at the same cost;
   * - lambda is small (0.03): the reference's rigidity averages the scatter of the matches.
   *
   * Measured (tests/alignment, seeds not used for tuning): correspondence error after
