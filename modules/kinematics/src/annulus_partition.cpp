@@ -9,6 +9,16 @@
 namespace pcl {
 namespace kinematics {
 
+std::vector<int>
+Cone::annulusOfVertices (int vertex_count) const
+{
+  std::vector<int> annulus_of (static_cast<std::size_t> (vertex_count), -1);
+  for (int k = 0; k < annulusCount (); ++k)
+    for (int v : annuli[k])
+      annulus_of[v] = k;
+  return annulus_of;
+}
+
 std::vector<std::vector<int>>
 connectedPieces (const TriangleMesh& mesh, const std::vector<int>& vertices)
 {

@@ -128,13 +128,12 @@ mapCone (const Cone& cone, const AlignedInterval& from, const AlignedInterval& t
 {
   const TriangleMesh& source = forward ? from.frames[from.frames.size () - 1] : from.frames[0];
   const TriangleMesh& target = forward ? to.frames[0] : to.frames[to.frames.size () - 1];
-  std::vector<int> annulus_of (static_cast<std::size_t> (source.vertexCount ()), -1);
+  const std::vector<int> annulus_of = cone.annulusOfVertices (source.vertexCount ());
   Eigen::Vector3d lo = Eigen::Vector3d::Constant (std::numeric_limits<double>::infinity ());
   Eigen::Vector3d hi = -lo;
-  for (int k = 0; k < cone.annulusCount (); ++k)
-    for (int v : cone.annuli[k])
+  for (const std::vector<int>& annulus : cone.annuli)
+    for (int v : annulus)
     {
-      annulus_of[v] = k;
       lo = lo.cwiseMin (source.vertex (v));
       hi = hi.cwiseMax (source.vertex (v));
     }

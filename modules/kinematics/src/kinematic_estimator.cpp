@@ -153,30 +153,31 @@ bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
   * group, numbered by SurfaceArea::joint) that lies on a cone: the place along its extremity
   * by which intervals that moved far apart are still told the same joint (identifyJoints). */
 void
-placeOnCones (const IntervalCones& cones, const std::vector<SurfaceArea>& areas, PartialStructure& partial)
+placeOnCones (const IntervalCones& cones, const std::vector<SurfaceArea>& areas, int vertex_count,
+              PartialStructure& partial)
 {
+  std::map<int, std::vector<int>> annulus_of;  // per cone, built when first needed
   for (const SurfaceArea& area : areas)
   {
     if (area.joint < 0 || area.chain_kind != ChainKind::Cone || area.chain < 0 ||
         area.chain >= static_cast<int> (cones.cones.size ()))
       continue;
     LocalJoint& joint = partial.joints[area.joint];
-    if (joint.track >= 0)
-      continue;  // the first cone area of a joint places it
     const KinematicCone& cone = cones.cones[area.chain];
-    std::map<int, int> annulus_of;
-    for (std::size_t k = 0; k < cone.cone.annuli.size (); ++k)
-      for (int v : cone.cone.annuli[k])
-        annulus_of.emplace (v, static_cast<int> (k));
+    if (joint.track >= 0 || cone.track < 0)
+      continue;  // the first cone area of a joint places it
+    auto found = annulus_of.find (area.chain);
+    if (found == annulus_of.end ())
+      found = annulus_of.emplace (area.chain, cone.cone.annulusOfVertices (vertex_count)).first;
     double sum = 0.0;
     int count = 0;
     for (int v : area.vertices)
-      if (const auto found = annulus_of.find (v); found != annulus_of.end ())
+      if (found->second[v] >= 0)
       {
-        sum += (found->second + 0.5) * cone.cone.width;
+        sum += (found->second[v] + 0.5) * cone.cone.width;
         ++count;
       }
-    if (count == 0 || cone.track < 0)
+    if (count == 0)
       continue;
     joint.track = cone.track;
     joint.along_cone = sum / count;
@@ -385,7 +386,7 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     partial.joints.push_back (std::move (joint));
   }
 
-  placeOnCones (cones, areas, partial);
+  placeOnCones (cones, areas, referenceOf (interval).vertexCount (), partial);
 
   removeStiffJoints (partial, joint_vertices, areas, min_bend);
 

@@ -28,6 +28,12 @@ struct Cone
   /** \brief Number of annuli. */
   int
   annulusCount () const { return static_cast<int> (annuli.size ()); }
+
+  /** \brief For each of the \a vertex_count vertices of the mesh, the annulus k it lies in
+    * (the last one where annuli overlap), or -1 outside the cone.
+    */
+  std::vector<int>
+  annulusOfVertices (int vertex_count) const;
 };
 
 /** \brief The connected pieces of the sub-mesh induced by \a vertices (edges with both ends in
