@@ -34,6 +34,9 @@ struct KinematicsStageOptions
   bool symmetric_seed = recommendedConeSettings ().getSymmetricSeedTest ();
   /** \brief Joints that bend less than this over an interval are dropped, degrees. */
   double minimum_bend = KinematicEstimator::kDefaultMinimumBend;
+  /** \brief Limb joints whose bone angle varies less than this over the sequence are removed,
+    * degrees. */
+  double minimum_articulation = KinematicEstimator::kDefaultMinimumArticulation;
   /** \brief Joints measured in fewer intervals than this are dropped (capped at the count). */
   int minimum_intervals = KinematicEstimator::kDefaultMinimumIntervalsSeen;
 };

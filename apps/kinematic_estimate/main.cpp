@@ -438,6 +438,12 @@ main (int argc, char** argv)
       ->check (CLI::Range (0.0, 179.0))
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--min-articulation", options.cones.minimum_articulation,
+                  "Joints inside one limb whose bone angle varies by less than this over the sequence are removed "
+                  "and their bones joined, degrees (0: keep every joint; beyond the paper)")
+      ->check (CLI::Range (0.0, 179.0))
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--min-intervals", options.cones.minimum_intervals,
                   "Joints (not tips) measured in fewer intervals than this are dropped, capped at the number of "
                   "intervals (1: keep every joint)")

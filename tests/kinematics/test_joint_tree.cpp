@@ -82,3 +82,83 @@ TEST (JointTree, ACutOffJointIsReported)
   EXPECT_THROW (spanningTreeByLengthVariation (3, {{0, 5}}, tracks, 0), KinematicsException);
   EXPECT_THROW (spanningTreeByLengthVariation (3, {{0, 1}, {1, 2}}, tracks, 3), KinematicsException);
 }
+
+namespace {
+
+/** A leg in the plane z = 0: hip (0, the root) - knee (1) - a point 1/3 down the shin (2) -
+  * ankle (3) - toe (4, a tip), the knee bending by knee_degrees (f) and the ankle by
+  * ankle_degrees (f). Joint 2 moves with the shin, so it never articulates. */
+JointTracks
+bendingLeg (int frames, double knee_degrees, double ankle_degrees)
+{
+  JointTracks tracks (static_cast<std::size_t> (frames), std::vector<Skeleton::Position> (5));
+  for (int f = 0; f < frames; ++f)
+  {
+    const double phase = static_cast<double> (f) / (frames - 1);
+    const double knee = knee_degrees * phase * M_PI / 180.0;
+    const double ankle = ankle_degrees * (1.0 - phase) * M_PI / 180.0;
+    const Eigen::Vector3d hip (0.0, 1.0, 0.0), knee_at (0.0, 0.55, 0.0);
+    const Eigen::Vector3d shin (std::sin (knee), -std::cos (knee), 0.0);
+    const Eigen::Vector3d ankle_at = knee_at + 0.45 * shin;
+    const Eigen::Vector3d foot (std::sin (knee + ankle + M_PI / 2), -std::cos (knee + ankle + M_PI / 2), 0.0);
+    tracks[f] = {hip, knee_at, Eigen::Vector3d (knee_at + 0.15 * shin), ankle_at, Eigen::Vector3d (ankle_at + 0.2 * foot)};
+  }
+  return tracks;
+}
+
+}  // namespace
+
+TEST (JointTree, BoneAngleRangeIsThePercentileRangeOfTheAngleAtTheJoint)
+{
+  const JointTracks tracks = bendingLeg (41, 40.0, 30.0);
+  // The knee's angle between hip and ankle goes from 180 to 140 degrees evenly: the 10th to
+  // 90th percentile is 80% of the range.
+  EXPECT_NEAR (boneAngleRange (tracks, 1, 0, 3), 0.8 * 40.0, 1e-9);
+  EXPECT_NEAR (boneAngleRange (tracks, 2, 1, 3), 0.0, 1e-6);
+  JointTracks unknown = tracks;
+  for (std::size_t f = 1; f < unknown.size (); ++f)
+    unknown[f][2].reset ();
+  EXPECT_TRUE (std::isinf (boneAngleRange (unknown, 2, 1, 3)));
+}
+
+TEST (JointTree, RemovesTheJointInTheMiddleOfARigidSegmentAndKeepsTheBendingOnes)
+{
+  JointTracks tracks = bendingLeg (41, 40.0, 30.0);
+  // Measurement noise on the mid-shin joint, and one frame where it is far off the line: a few
+  // degrees of jitter and a single outlier do not make it a joint.
+  for (std::size_t f = 0; f < tracks.size (); ++f)
+    *tracks[f][2] += Eigen::Vector3d (0.004 * std::sin (3.0 * f), 0.0, 0.004 * std::cos (5.0 * f));
+  *tracks[7][2] += Eigen::Vector3d (0.05, 0.0, 0.0);
+  const std::vector<int> limb{0, 0, 0, 0, 0};
+  const std::vector<bool> is_tip{false, false, false, false, true};
+  std::vector<int> parent{-1, 0, 1, 2, 3};
+  EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 10.0), 1);
+  EXPECT_EQ (parent, (std::vector<int>{-1, 0, -2, 1, 3}));
+
+  // A knee that bends by less than the minimum goes too; the ankle (bending 30) stays.
+  JointTracks stiff_knee = bendingLeg (41, 8.0, 30.0);
+  parent = {-1, 0, 1, 2, 3};
+  EXPECT_EQ (removeStraightJoints (stiff_knee, limb, is_tip, parent, 10.0), 2);
+  EXPECT_EQ (parent, (std::vector<int>{-1, -2, -2, 0, 3}));
+
+  // 0 removes nothing.
+  parent = {-1, 0, 1, 2, 3};
+  EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 0.0), 0);
+  EXPECT_EQ (parent, (std::vector<int>{-1, 0, 1, 2, 3}));
+}
+
+TEST (JointTree, KeepsStraightJointsBetweenLimbsAndTheRootAndTips)
+{
+  const JointTracks tracks = bendingLeg (41, 40.0, 30.0);
+  const std::vector<bool> is_tip{false, false, false, false, true};
+  std::vector<int> parent{-1, 0, 1, 2, 3};
+  // The mid-shin joint's neighbour lies on another limb (a joint where two cones meet): kept.
+  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 1, 1}, is_tip, parent, 10.0), 0);
+  // On no limb at all (a joint of the cylinders alone): kept.
+  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, -1, 0, 0}, is_tip, parent, 10.0), 0);
+  // The root, however straight, stays: rooted at the mid-shin joint, nothing goes but the
+  // knee if it is straight, and it is not.
+  std::vector<int> rooted{1, 2, -1, 2, 3};
+  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 0, 0}, is_tip, rooted, 10.0), 0);
+  EXPECT_THROW (removeStraightJoints (tracks, {0, 0}, is_tip, parent, 10.0), KinematicsException);
+}

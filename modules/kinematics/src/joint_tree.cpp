@@ -1,7 +1,10 @@
 #include "disjoint_sets.h"
 
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/kinematics/joint_tree.h>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -87,6 +90,67 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
     if (parent[j] == -2)
       throw KinematicsException ("joint " + std::to_string (j) + " is not connected to the root by any candidate bone");
   return parent;
+}
+
+double
+boneAngleRange (const JointTracks& tracks, int j, int a, int b)
+{
+  std::vector<double> angles;
+  for (const auto& frame : tracks)
+    if (frame[j] && frame[a] && frame[b])
+    {
+      const Eigen::Vector3d u = *frame[a] - *frame[j];
+      const Eigen::Vector3d v = *frame[b] - *frame[j];
+      angles.push_back (std::atan2 (u.cross (v).norm (), u.dot (v)) * 180.0 / M_PI);
+    }
+  if (angles.size () < 2)
+    return std::numeric_limits<double>::infinity ();
+  return percentile (angles, 0.9) - percentile (angles, 0.1);
+}
+
+int
+removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
+                      std::vector<int>& parent, double min_range)
+{
+  const int count = static_cast<int> (parent.size ());
+  if (static_cast<int> (limb.size ()) != count || static_cast<int> (is_tip.size ()) != count)
+    throw KinematicsException ("removeStraightJoints: " + std::to_string (count) + " joints, but "
+                               + std::to_string (limb.size ()) + " limb numbers and " + std::to_string (is_tip.size ())
+                               + " tip flags");
+  int removed = 0;
+  while (true)
+  {
+    std::vector<std::vector<int>> neighbours (static_cast<std::size_t> (count));
+    for (int j = 0; j < count; ++j)
+      if (parent[j] >= 0)
+      {
+        neighbours[j].push_back (parent[j]);
+        neighbours[parent[j]].push_back (j);
+      }
+    int straightest = -1;
+    double smallest = min_range;
+    for (int j = 0; j < count; ++j)
+    {
+      if (is_tip[j] || parent[j] < 0 || neighbours[j].size () != 2 || limb[j] < 0)
+        continue;
+      const int a = neighbours[j][0], b = neighbours[j][1];
+      if (limb[a] != limb[j] || limb[b] != limb[j])
+        continue;
+      const double range = boneAngleRange (tracks, j, a, b);
+      if (range < smallest)
+      {
+        smallest = range;
+        straightest = j;
+      }
+    }
+    if (straightest < 0)
+      return removed;
+    for (int& p : parent)
+      if (p == straightest)
+        p = parent[straightest];
+    parent[straightest] = -2;
+    ++removed;
+  }
 }
 
 }  // namespace kinematics

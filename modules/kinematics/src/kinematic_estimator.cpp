@@ -613,6 +613,43 @@ chooseRoot (const JointTracks& tracks, const std::vector<bool>& is_tip,
   return root;
 }
 
+/** Renumbers the joints that removeStraightJoints () left (parent -2 marks the removed) in
+  * \a parent, the measured \a tracks, the structure's tip flags and its areas' joints (an area
+  * of a removed joint keeps its kind and names no joint). */
+void
+dropRemovedJoints (std::vector<int>& parent, JointTracks& tracks, KinematicStructure& structure)
+{
+  const int count = static_cast<int> (parent.size ());
+  std::vector<int> renumbered (static_cast<std::size_t> (count), -1);
+  std::vector<int> kept;
+  for (int j = 0; j < count; ++j)
+    if (parent[j] != -2)
+    {
+      renumbered[j] = static_cast<int> (kept.size ());
+      kept.push_back (j);
+    }
+  std::vector<int> kept_parent;
+  std::vector<bool> kept_tip;
+  for (int j : kept)
+  {
+    kept_parent.push_back (parent[j] >= 0 ? renumbered[parent[j]] : -1);
+    kept_tip.push_back (structure.is_tip[j]);
+  }
+  for (auto& frame : tracks)
+  {
+    std::vector<Skeleton::Position> kept_positions;
+    for (int j : kept)
+      kept_positions.push_back (frame[j]);
+    frame = std::move (kept_positions);
+  }
+  for (IntervalSegmentation& segmentation : structure.segmentations)
+    for (SurfaceArea& area : segmentation.areas)
+      if (area.joint >= 0)
+        area.joint = renumbered[area.joint];
+  parent = std::move (kept_parent);
+  structure.is_tip = std::move (kept_tip);
+}
+
 void
 validateIntervals (const std::vector<AlignedInterval::ConstPtr>& intervals)
 {
@@ -662,6 +699,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     throw KinematicsException ("kinematic structure: the overlap fraction must be in [0, 1]");
   if (!(joint_match_distance_ >= 0.0) || !std::isfinite (joint_match_distance_))
     throw KinematicsException ("kinematic structure: the joint match distance must be non-negative");
+  if (!(minimum_articulation_ >= 0.0 && minimum_articulation_ < 180.0))
+    throw KinematicsException ("kinematic structure: the minimum articulation must be in [0, 180) degrees");
   if (minimum_intervals_seen_ < 1)
     throw KinematicsException ("kinematic structure: a joint must be seen in at least one interval");
   if (!(minimum_bend_ >= 0.0 && minimum_bend_ < 180.0))
@@ -748,13 +787,17 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     for (int f = 0; f < interval->frames.size (); ++f)
       surface_centroids.push_back (interval->frames[f].vertices ().colwise ().mean ().transpose ());
   const int root = chooseRoot (tracks, structure.is_tip, surface_centroids);
-  const std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root);
-
+  std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root);
+  std::vector<int> limb;
+  for (const GlobalJoint& g : global)
+    limb.push_back (g.track);
+  if (removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_) > 0)
+    dropRemovedJoints (parent, tracks, structure);
   auto measured = std::make_shared<Skeleton> ();
   int tips = 0, joints = 0;
-  for (int j = 0; j < joint_count; ++j)
+  for (int j = 0; j < static_cast<int> (parent.size ()); ++j)
     measured->joints.push_back ({j, structure.is_tip[j] ? "leaf_" + std::to_string (tips++) : "joint_" + std::to_string (joints++), parent[j]});
-  for (int j = 0; j < joint_count; ++j)
+  for (int j = 0; j < static_cast<int> (parent.size ()); ++j)
     if (parent[j] >= 0)
       measured->bones.push_back ({parent[j], j, meanDistance (tracks, parent[j], j)});
   measured->positions = tracks;

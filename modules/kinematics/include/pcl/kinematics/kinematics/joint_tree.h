@@ -33,5 +33,31 @@ std::vector<int>
 spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int, int>>& candidates,
                                const JointTracks& tracks, int root);
 
+/** \brief The range of the angle at joint \a j between its bones to \a a and \a b over the
+  * frames where all three are known: the 90th minus the 10th percentile, in degrees (a
+  * percentile, so that a few badly measured frames do not make a straight joint bend). Infinite
+  * when they are known together in fewer than two frames.
+  */
+double
+boneAngleRange (const JointTracks& tracks, int j, int a, int b);
+
+/** \brief Removes from a tree the joints that do not articulate, beyond the paper: an interior
+  * joint of one limb (it and its two tree neighbours carry the same \a limb number >= 0) whose
+  * boneAngleRange () is below \a min_range degrees. Its two neighbours stay in line, so it is
+  * the middle of one rigid segment (a non-rigid area that the noise of Step II's alignment put
+  * there), and its bones become one. The straightest such joint goes first and the others are
+  * tested again on the contracted tree. Tips, the root and branch points are never removed.
+  * \param[in] tracks joint positions per frame
+  * \param[in] limb per joint, the limb (cone track) it lies on, or -1
+  * \param[in] is_tip per joint, whether it is a tip (never removed)
+  * \param[in,out] parent the tree (-1 for the root); a removed joint's children take its parent
+  *                and it gets parent -2
+  * \param[in] min_range degrees; 0 removes nothing
+  * \return the number of joints removed
+  */
+int
+removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
+                      std::vector<int>& parent, double min_range);
+
 }  // namespace kinematics
 }  // namespace pcl

@@ -58,6 +58,8 @@ public:
   static constexpr double kDefaultOverlapFraction = 0.2;
   /** \brief Default smallest bend of a joint over an interval, degrees. */
   static constexpr double kDefaultMinimumBend = 8.0;
+  /** \brief Default smallest range of a limb joint's bone angle over the sequence, degrees. */
+  static constexpr double kDefaultMinimumArticulation = 10.0;
   /** \brief Default smallest number of intervals a joint (not a tip) is measured in. */
   static constexpr int kDefaultMinimumIntervalsSeen = 2;
 
@@ -140,6 +142,20 @@ public:
   double
   getMinimumBend () const { return minimum_bend_; }
 
+  /** \brief A joint inside one limb whose bone angle varies by less than this over the
+    * sequence (removeStraightJoints (), degrees; default 10, EVALUATION.md's test of a joint
+    * that bends; 0: keep every joint) is removed from the tree and its bones become one. Beyond
+    * the paper: a mid-segment non-rigid area left by alignment noise can bend as much as
+    * setMinimumBend () allows against a neighbouring area that reaches across the real joint,
+    * yet the joints on either side of it stay in line.
+    */
+  void
+  setMinimumArticulation (double degrees) { minimum_articulation_ = degrees; }
+
+  /** \brief The minimum articulation (degrees). */
+  double
+  getMinimumArticulation () const { return minimum_articulation_; }
+
   /** \brief A joint (not a tip) measured in fewer intervals than this is dropped, its bones
     * contracted (default 2, capped at the number of intervals; 1: keep every joint). Contact
     * cuts a sequence into short intervals whose own non-rigid areas, unpaired with any other
@@ -184,6 +200,7 @@ private:
   double overlap_fraction_ = kDefaultOverlapFraction;
   double joint_match_distance_ = kDefaultJointMatchDistance;
   double minimum_bend_ = kDefaultMinimumBend;
+  double minimum_articulation_ = kDefaultMinimumArticulation;
   int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
   ProgressCallback progress_;
 };
