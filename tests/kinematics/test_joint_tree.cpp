@@ -111,9 +111,9 @@ bendingLeg (int frames, double knee_degrees, double ankle_degrees)
 TEST (JointTree, BoneAngleRangeIsThePercentileRangeOfTheAngleAtTheJoint)
 {
   const JointTracks tracks = bendingLeg (41, 40.0, 30.0);
-  // The knee's angle between hip and ankle goes from 180 to 140 degrees evenly: the 10th to
-  // 90th percentile is 80% of the range.
-  EXPECT_NEAR (boneAngleRange (tracks, 1, 0, 3), 0.8 * 40.0, 1e-9);
+  // The knee's angle between hip and ankle goes from 180 to 140 degrees evenly: the 5th to
+  // 95th percentile is 90% of the range.
+  EXPECT_NEAR (boneAngleRange (tracks, 1, 0, 3), 0.9 * 40.0, 1e-9);
   EXPECT_NEAR (boneAngleRange (tracks, 2, 1, 3), 0.0, 1e-6);
   JointTracks unknown = tracks;
   for (std::size_t f = 1; f < unknown.size (); ++f)
@@ -132,13 +132,13 @@ TEST (JointTree, RemovesTheJointInTheMiddleOfARigidSegmentAndKeepsTheBendingOnes
   const std::vector<int> limb{0, 0, 0, 0, 0};
   const std::vector<bool> is_tip{false, false, false, false, true};
   std::vector<int> parent{-1, 0, 1, 2, 3};
-  EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 10.0), 1);
+  EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 8.0), 1);
   EXPECT_EQ (parent, (std::vector<int>{-1, 0, -2, 1, 3}));
 
   // A knee that bends by less than the minimum goes too; the ankle (bending 30) stays.
-  JointTracks stiff_knee = bendingLeg (41, 8.0, 30.0);
+  JointTracks stiff_knee = bendingLeg (41, 6.0, 30.0);
   parent = {-1, 0, 1, 2, 3};
-  EXPECT_EQ (removeStraightJoints (stiff_knee, limb, is_tip, parent, 10.0), 2);
+  EXPECT_EQ (removeStraightJoints (stiff_knee, limb, is_tip, parent, 8.0), 2);
   EXPECT_EQ (parent, (std::vector<int>{-1, -2, -2, 0, 3}));
 
   // 0 removes nothing.
@@ -153,12 +153,12 @@ TEST (JointTree, KeepsStraightJointsBetweenLimbsAndTheRootAndTips)
   const std::vector<bool> is_tip{false, false, false, false, true};
   std::vector<int> parent{-1, 0, 1, 2, 3};
   // The mid-shin joint's neighbour lies on another limb (a joint where two cones meet): kept.
-  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 1, 1}, is_tip, parent, 10.0), 0);
+  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 1, 1}, is_tip, parent, 8.0), 0);
   // On no limb at all (a joint of the cylinders alone): kept.
-  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, -1, 0, 0}, is_tip, parent, 10.0), 0);
+  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, -1, 0, 0}, is_tip, parent, 8.0), 0);
   // The root, however straight, stays: rooted at the mid-shin joint, nothing goes but the
   // knee if it is straight, and it is not.
   std::vector<int> rooted{1, 2, -1, 2, 3};
-  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 0, 0}, is_tip, rooted, 10.0), 0);
-  EXPECT_THROW (removeStraightJoints (tracks, {0, 0}, is_tip, parent, 10.0), KinematicsException);
+  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 0, 0}, is_tip, rooted, 8.0), 0);
+  EXPECT_THROW (removeStraightJoints (tracks, {0, 0}, is_tip, parent, 8.0), KinematicsException);
 }

@@ -105,7 +105,7 @@ boneAngleRange (const JointTracks& tracks, int j, int a, int b)
     }
   if (angles.size () < 2)
     return std::numeric_limits<double>::infinity ();
-  return percentile (angles, 0.9) - percentile (angles, 0.1);
+  return percentile (angles, 0.95) - percentile (angles, 0.05);
 }
 
 int

@@ -34,7 +34,7 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
                                const JointTracks& tracks, int root);
 
 /** \brief The range of the angle at joint \a j between its bones to \a a and \a b over the
-  * frames where all three are known: the 90th minus the 10th percentile, in degrees (a
+  * frames where all three are known: the 95th minus the 5th percentile, in degrees (a
   * percentile, so that a few badly measured frames do not make a straight joint bend). Infinite
   * when they are known together in fewer than two frames.
   */

@@ -59,7 +59,7 @@ public:
   /** \brief Default smallest bend of a joint over an interval, degrees. */
   static constexpr double kDefaultMinimumBend = 8.0;
   /** \brief Default smallest range of a limb joint's bone angle over the sequence, degrees. */
-  static constexpr double kDefaultMinimumArticulation = 10.0;
+  static constexpr double kDefaultMinimumArticulation = 8.0;
   /** \brief Default smallest number of intervals a joint (not a tip) is measured in. */
   static constexpr int kDefaultMinimumIntervalsSeen = 2;
 
@@ -143,8 +143,8 @@ public:
   getMinimumBend () const { return minimum_bend_; }
 
   /** \brief A joint inside one limb whose bone angle varies by less than this over the
-    * sequence (removeStraightJoints (), degrees; default 10, EVALUATION.md's test of a joint
-    * that bends; 0: keep every joint) is removed from the tree and its bones become one. Beyond
+    * sequence (removeStraightJoints (), degrees; default 8, EVALUATION.md's test of a joint
+    * that bends by 10 degrees, read on the 5th to 95th percentile; 0: keep every joint) is removed from the tree and its bones become one. Beyond
     * the paper: a mid-segment non-rigid area left by alignment noise can bend as much as
     * setMinimumBend () allows against a neighbouring area that reaches across the real joint,
     * yet the joints on either side of it stay in line.
