@@ -1,4 +1,5 @@
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/kinematics/annulus_clustering.h>
 #include <pcl/kinematics/kinematics/kinematic_cone_estimator.h>
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
 
@@ -540,4 +541,21 @@ TEST (KinematicConeEstimator, AnErroneousConeIsRejectedAndReplacedByTheMappedOne
   ASSERT_NE (mapped, nullptr);
   EXPECT_TRUE (mapped->mapped);
   EXPECT_EQ (later.cones.size (), first.cones.size ());
+}
+
+TEST (AnnulusClustering, SharedFlagsAreTheVoteOfAtLeastHalfTheConesThatHaveTheAnnulus)
+{
+  // One or two cones: the union.
+  EXPECT_EQ (sharedNonRigidFlags ({{false, true, false}}), (std::vector<bool>{false, true, false}));
+  EXPECT_EQ (sharedNonRigidFlags ({{false, true, false, false}, {false, false, true, false}}),
+             (std::vector<bool>{false, true, true, false}));
+  // Three cones: a cut that one interval alone makes is noise; two of three is a joint.
+  EXPECT_EQ (sharedNonRigidFlags ({{false, true, false, true, false},
+                                   {false, true, false, false, false},
+                                   {false, false, true, false, true}}),
+             (std::vector<bool>{false, true, false, false, false}));
+  // A shorter cone (a limb cut short by contact) does not vote on the annuli it lacks.
+  EXPECT_EQ (sharedNonRigidFlags ({{false, true}, {false, true, false, true}, {false, false, false, true}}),
+             (std::vector<bool>{false, true, false, true}));
+  EXPECT_TRUE (sharedNonRigidFlags ({}).empty ());
 }

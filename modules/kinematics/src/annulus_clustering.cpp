@@ -167,6 +167,27 @@ labelArea (const std::vector<int>& vertices, int label, bool non_rigid, std::vec
     }
 }
 
+std::vector<bool>
+sharedNonRigidFlags (const std::vector<std::vector<bool>>& cone_flags)
+{
+  std::size_t annuli = 0;
+  for (const std::vector<bool>& flags : cone_flags)
+    annuli = std::max (annuli, flags.size ());
+  std::vector<bool> shared (annuli, false);
+  for (std::size_t k = 0; k < annuli; ++k)
+  {
+    int voters = 0, non_rigid = 0;
+    for (const std::vector<bool>& flags : cone_flags)
+      if (k < flags.size ())
+      {
+        ++voters;
+        non_rigid += flags[k] ? 1 : 0;
+      }
+    shared[k] = non_rigid > 0 && 2 * non_rigid >= voters;
+  }
+  return shared;
+}
+
 std::vector<ConeArea>
 areasFromFlags (const std::vector<bool>& flags, const Cone& cone, int& next_label)
 {

@@ -376,9 +376,9 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   }
 
   // Clustering (section 6.1.2.3), then the non-rigid labels of annulus k shared by all the
-  // matched cones of a track (section 6.1.3, Fig. 12).
+  // matched cones of a track (section 6.1.3, Fig. 12; sharedNonRigidFlags).
   std::vector<std::vector<KinematicCone>> cones (work.size ());
-  std::map<int, std::vector<bool>> track_flags;
+  std::map<int, std::vector<std::vector<bool>>> flags_of_track;
   for (std::size_t i = 0; i < work.size (); ++i)
   {
     const TriangleMesh& reference = referenceOf (*work[i].input);
@@ -400,14 +400,13 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
         for (int a = clusters[k].first; a <= clusters[k].last; ++a)
           cone.cluster_of_annulus[a] = static_cast<int> (k);
       const std::vector<bool> flags = nonRigidFlags (clusters, cone.cone.annulusCount ());
-      std::vector<bool>& shared = track_flags[cone.track];
-      if (shared.size () < flags.size ())
-        shared.resize (flags.size (), false);
-      for (std::size_t k = 0; k < flags.size (); ++k)
-        shared[k] = shared[k] || flags[k];
+      flags_of_track[cone.track].push_back (flags);
       cones[i].push_back (std::move (cone));
     }
   }
+  std::map<int, std::vector<bool>> shared_flags;
+  for (const auto& [track, flags] : flags_of_track)
+    shared_flags[track] = sharedNonRigidFlags (flags);
   for (std::size_t i = 0; i < work.size (); ++i)
   {
     const AlignedInterval& interval = *work[i].input;
@@ -424,7 +423,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     int next_label = 0;
     for (KinematicCone& cone : cones[i])
     {
-      std::vector<bool> flags = track_flags[cone.track];
+      std::vector<bool> flags = shared_flags[cone.track];
       flags.resize (static_cast<std::size_t> (cone.cone.annulusCount ()), false);
       cone.areas = areasFromFlags (flags, cone.cone, next_label);
       for (const ConeArea& area : cone.areas)

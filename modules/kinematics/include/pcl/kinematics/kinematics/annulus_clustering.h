@@ -104,6 +104,19 @@ countClustered (const std::vector<AnnulusRange>& clusters);
 std::vector<bool>
 nonRigidFlags (const std::vector<AnnulusRange>& clusters, int annuli);
 
+/** \brief Section 6.1.3: the non-rigid flags that all the matched cones of one track (one
+  * extremity, in every interval) share. Beyond the paper, which does not say how they combine:
+  * annulus k is non-rigid when at least half of the cones that have an annulus k found it
+  * non-rigid. Each interval's clustering also cuts where its own alignment noise peaks, and a
+  * union of three intervals' cuts turned a whole forearm into one non-rigid run (contact
+  * sequences, seeds 501–507: recall 0.53 with the union, 0.66 with this vote). With one or
+  * two cones it is their union.
+  * \param[in] cone_flags per cone, nonRigidFlags () of its clusters (any annulus counts)
+  * \return per annulus up to the longest cone's count, whether it is non-rigid on the track
+  */
+std::vector<bool>
+sharedNonRigidFlags (const std::vector<std::vector<bool>>& cone_flags);
+
 /** \brief Areas from per-annulus non-rigid flags: each run of non-rigid annuli is one
   * non-rigid area (section 6.1.2.3: contiguous non-rigid sub-surfaces form one joint), the runs
   * between them are rigid areas. Labels are numbered from \a next_label, which is advanced.
