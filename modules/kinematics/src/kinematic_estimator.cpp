@@ -788,11 +788,13 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
       surface_centroids.push_back (interval->frames[f].vertices ().colwise ().mean ().transpose ());
   const int root = chooseRoot (tracks, structure.is_tip, surface_centroids);
   std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root);
-  std::vector<int> limb;
-  for (const GlobalJoint& g : global)
-    limb.push_back (g.track);
+
+  // Beyond the paper: a limb joint whose neighbours stay in line is a cut inside one segment.
+  std::vector<int> limb (global.size ());
+  std::transform (global.begin (), global.end (), limb.begin (), [] (const GlobalJoint& g) { return g.track; });
   if (removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_) > 0)
     dropRemovedJoints (parent, tracks, structure);
+
   auto measured = std::make_shared<Skeleton> ();
   int tips = 0, joints = 0;
   for (int j = 0; j < static_cast<int> (parent.size ()); ++j)

@@ -27,10 +27,8 @@ namespace kinematics {
   * With several intervals (setIntegrateIntervals, default on), cones are matched between
   * contiguous intervals by their leaves at the boundary frames (6.1.1.2), erroneous cones are
   * rejected (eq. 7, 6.1.1.3), cones missing from an interval are mapped into it (eq. 8,
-  * 6.1.1.4) and the non-rigid annulus labels are shared by all matched cones (6.1.3): annulus
-  * k of a track is non-rigid in every interval when at least half of the track's cones found it
-  * non-rigid (beyond the paper, which does not say how the labels combine; a union would add up
-  * every interval's noise).
+  * 6.1.1.4) and the non-rigid annulus labels are shared by all matched cones (6.1.3), by the
+  * vote of sharedNonRigidFlags ().
   */
 class KinematicConeEstimator
 {

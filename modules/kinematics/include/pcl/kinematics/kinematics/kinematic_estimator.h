@@ -143,11 +143,11 @@ public:
   getMinimumBend () const { return minimum_bend_; }
 
   /** \brief A joint inside one limb whose bone angle varies by less than this over the
-    * sequence (removeStraightJoints (), degrees; default 8, EVALUATION.md's test of a joint
-    * that bends by 10 degrees, read on the 5th to 95th percentile; 0: keep every joint) is removed from the tree and its bones become one. Beyond
-    * the paper: a mid-segment non-rigid area left by alignment noise can bend as much as
-    * setMinimumBend () allows against a neighbouring area that reaches across the real joint,
-    * yet the joints on either side of it stay in line.
+    * sequence is removed from the tree and its bones become one (removeStraightJoints (),
+    * degrees; default 8: EVALUATION.md's 10 degrees of a joint that bends, read on the 5th to
+    * 95th percentile; 0: keep every joint). Beyond the paper: a mid-segment non-rigid area left
+    * by alignment noise can pass setMinimumBend () against a neighbouring area that reaches
+    * across the real joint, yet the joints on either side of it stay in line.
     */
   void
   setMinimumArticulation (double degrees) { minimum_articulation_ = degrees; }
