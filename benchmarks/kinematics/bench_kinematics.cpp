@@ -3,6 +3,7 @@
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
 #include <pcl/kinematics/kinematics/annulus_partition.h>
 #include <pcl/kinematics/kinematics/kinematic_cone_estimator.h>
+#include <pcl/kinematics/kinematics/kinematic_estimator.h>
 #include <pcl/kinematics/kinematics/rigid_motion.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 
@@ -55,22 +56,15 @@ interval10k ()
   return interval;
 }
 
-/** Arg 0: the paper's settings; 1: the tests' recommended settings (1/40, frame step 4, two-way
-  * seed test); 2: paper settings with theta_r = auto; 3: paper settings, Ceres sum of norms.
+/** Arg 0: the paper's settings; 1: kinematic_estimate's (recommendedConeSettings ()); 2: paper
+  * settings with theta_r = auto; 3: paper settings, Ceres sum of norms.
   */
 void
 BM_KinematicCones (benchmark::State& state)
 {
-  KinematicConeEstimator estimator;
-  estimator.setInputInterval (interval10k ());
   const int variant = static_cast<int> (state.range (0));
-  if (variant == 1)
-  {
-    estimator.setAnnulusWidthFraction (1.0 / 40.0);
-    estimator.setFrameStep (4);
-    estimator.setNoiseFloor (1e-3);
-    estimator.setSymmetricSeedTest (true);
-  }
+  KinematicConeEstimator estimator = variant == 1 ? recommendedConeSettings () : KinematicConeEstimator ();
+  estimator.setInputInterval (interval10k ());
   if (variant == 2)
     estimator.setAutoMergeThreshold (true);
   if (variant == 3)
