@@ -158,6 +158,16 @@ struct BodyCase
   double noise;
 };
 
+/** Human, quadruped and octopus, each clean and with noise 0.005, on seeds first_seed,
+  * first_seed + 1, ... (each suite its own fresh seeds). */
+std::vector<BodyCase>
+bodyCases (std::uint64_t first_seed)
+{
+  return {BodyCase{"human", first_seed, 0.0}, BodyCase{"human", first_seed + 1, 0.005},
+                            BodyCase{"quadruped", first_seed + 2, 0.0}, BodyCase{"quadruped", first_seed + 3, 0.005},
+                            BodyCase{"octopus", first_seed + 4, 0.0}, BodyCase{"octopus", first_seed + 5, 0.005}};
+}
+
 std::string
 caseName (const ::testing::TestParamInfo<BodyCase>& info)
 {
@@ -237,12 +247,7 @@ TEST_P (KinematicConesOnBodies, MeasuredAgainstTheIssueBars)
   EXPECT_LE (m.auto_theta_r, 2.0);
 }
 
-INSTANTIATE_TEST_SUITE_P (
-    Bodies, KinematicConesOnBodies,
-    ::testing::Values (BodyCase{ "human", 101, 0.0 }, BodyCase{ "human", 102, 0.005 },
-                       BodyCase{ "quadruped", 103, 0.0 }, BodyCase{ "quadruped", 104, 0.005 },
-                       BodyCase{ "octopus", 105, 0.0 }, BodyCase{ "octopus", 106, 0.005 }),
-    caseName);
+INSTANTIATE_TEST_SUITE_P (Bodies, KinematicConesOnBodies, ::testing::ValuesIn (bodyCases (101)), caseName);
 
 // Issue 5's bars as the pipeline meets them: frames re-triangulated independently and aligned
 // by Step II as one 24-frame interval, with the settings kinematic_estimate uses
@@ -292,12 +297,7 @@ TEST_P (KinematicConesOnAlignedBodies, MeasuredAgainstTheIssueBars)
   EXPECT_GE (a.non_rigid_near, 0.2 * a.non_rigid) << a.misses;
 }
 
-INSTANTIATE_TEST_SUITE_P (
-    Bodies, KinematicConesOnAlignedBodies,
-    ::testing::Values (BodyCase{ "human", 111, 0.0 }, BodyCase{ "human", 112, 0.005 },
-                       BodyCase{ "quadruped", 113, 0.0 }, BodyCase{ "quadruped", 114, 0.005 },
-                       BodyCase{ "octopus", 115, 0.0 }, BodyCase{ "octopus", 116, 0.005 }),
-    caseName);
+INSTANTIATE_TEST_SUITE_P (Bodies, KinematicConesOnAlignedBodies, ::testing::ValuesIn (bodyCases (111)), caseName);
 
 TEST (KinematicConeEstimator, PaperDefaultsGiveConsistentConesLabelsAndOverlaps)
 {
