@@ -209,12 +209,14 @@ runSkeletonStage (const std::vector<AlignedInterval>& aligned, const KinematicsS
   estimator.setConeEstimator (configureCones (options));
   estimator.setMinimumBend (options.minimum_bend);
   estimator.setMinimumArticulation (options.minimum_articulation);
+  estimator.setSplitTwoPartAreas (options.split_areas);
   estimator.setMinimumIntervalsSeen (options.minimum_intervals);
   estimator.setInputIntervals (aligned);
   estimator.setProgressCallback (progress);
   KinematicStructure structure;
   report.json ()["parameters"]["skeleton"] = {{"minimum_bend", options.minimum_bend},
                                               {"minimum_articulation", options.minimum_articulation},
+                                              {"split_areas", options.split_areas},
                                               {"minimum_intervals", options.minimum_intervals}};
   estimator.estimate (structure);
   structure.skeleton.source = source;

@@ -37,6 +37,8 @@ struct KinematicsStageOptions
   /** \brief Limb joints whose bone angle varies less than this over the sequence are removed,
     * degrees. */
   double minimum_articulation = KinematicEstimator::kDefaultMinimumArticulation;
+  /** \brief Whether rigid areas that two motions explain far better than one are split. */
+  bool split_areas = true;
   /** \brief Joints measured in fewer intervals than this are dropped (capped at the count). */
   int minimum_intervals = KinematicEstimator::kDefaultMinimumIntervalsSeen;
 };

@@ -444,6 +444,11 @@ main (int argc, char** argv)
       ->check (CLI::Range (0.0, 179.0))
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--split-areas", options.cones.split_areas,
+                  "Split a rigid area that two rigid motions explain far better than one into two rigid areas and "
+                  "a joint between them (beyond the paper: finds hips and shoulders inside trunk areas)")
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--min-intervals", options.cones.minimum_intervals,
                   "Joints (not tips) measured in fewer intervals than this are dropped, capped at the number of "
                   "intervals (1: keep every joint)")

@@ -19,6 +19,7 @@ pcl_kinematics_add_module(kinematics
     src/annulus_clustering.cpp
     src/kinematic_cone_estimator.cpp
     src/kinematic_cylinders.cpp
+    src/rigid_area_split.cpp
     src/kinematic_estimator.cpp
     src/joint_pivot.cpp
     src/bone_length_optimizer.cpp

@@ -132,6 +132,10 @@ TEST (KinematicCylinders, EveryVertexEndsInARigidOrNonRigidArea)
   for (const SurfaceArea& area : segmentation.areas)
   {
     EXPECT_EQ (segmentation.areas[area.label].label, area.label);
+    // Leftover crumbs join an area instead of becoming a cylinder of a few vertices, whose
+    // motion would be fitted to noise.
+    if (area.chain_kind == ChainKind::Cylinder)
+      EXPECT_GE (area.vertices.size (), 10u) << "area " << area.label;
     for (int v : area.vertices)
       covered[v] = true;
   }
@@ -190,7 +194,11 @@ TEST (KinematicEstimator, JointsThatBendLessThanTheMinimumAreDropped)
 {
   const Scenario s = makeScenario ("human", 441, 0.0);
   const auto structureWith = [&] (double min_bend) {
-    return estimateStructure ({s.interval}, [&] (KinematicEstimator& e) { e.setMinimumBend (min_bend); });
+    // Without the split of two-part areas, which also depends on the minimum bend.
+    return estimateStructure ({s.interval}, [&] (KinematicEstimator& e) {
+      e.setMinimumBend (min_bend);
+      e.setSplitTwoPartAreas (false);
+    });
   };
   const auto nonRigidAreas = [] (const KinematicStructure& structure) {
     const auto& areas = structure.segmentations.front ().areas;

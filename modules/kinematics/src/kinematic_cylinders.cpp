@@ -218,7 +218,10 @@ growKinematicCylinders (const AlignedInterval& interval, const IntervalCones& co
       if (extension.annulusCount () > best.annuli.annulusCount ())
         best = {static_cast<int> (c), std::move (extension)};
     }
-    if (best.chain < 0)
+    // One annulus cannot be clustered (eq. 12 compares neighbours); such leftovers (crumbs
+    // between the chains, a cap of the trunk) join their nearest area below instead of
+    // becoming a cylinder whose one-area motion is fitted to a handful of vertices.
+    if (best.chain < 0 || best.annuli.annulusCount () < 2)
       break;
 
     // Clustered like a cone (6.1.2.3); A^0 of a cylinder borders the chain it extends.

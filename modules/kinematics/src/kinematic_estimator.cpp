@@ -8,6 +8,7 @@
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/joint_tree.h>
 #include <pcl/kinematics/kinematics/kinematic_cylinders.h>
+#include <pcl/kinematics/kinematics/rigid_area_split.h>
 
 #include <Eigen/Geometry>
 
@@ -119,33 +120,15 @@ sharedFraction (const std::vector<int>& a, const std::vector<int>& b)
   return smaller == 0 ? 0.0 : static_cast<double> (shared.size ()) / static_cast<double> (smaller);
 }
 
-/** The rigid motion of \a vertices from the interval's reference frame to each of its frames. */
-std::vector<RigidMotion>
-areaMotions (const AlignedInterval& interval, const std::vector<int>& vertices)
-{
-  const Vertices& reference = referenceOf (interval).vertices ();
-  std::vector<RigidMotion> motions;
-  for (int f = 0; f < interval.frames.size (); ++f)
-    motions.push_back (fitRigidMotion (reference, interval.frames[f].vertices (), vertices));
-  return motions;
-}
-
-/** How far rigid areas turn against each other: over pairs of \a parts, the 90th percentile
-  * over frames of the angle of one's rotation relative to the other's (radians). A percentile,
-  * not the largest, so that one badly aligned frame does not make a joint. */
+/** How far rigid areas turn against each other: the largest relativeTurn over pairs of \a parts
+  * (radians). */
 double
 bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
 {
   double bend = 0.0;
-  std::vector<double> angles;
   for (std::size_t p = 0; p < parts.size (); ++p)
     for (std::size_t q = p + 1; q < parts.size (); ++q)
-    {
-      angles.clear ();
-      for (std::size_t f = 0; f < parts[p].size () && f < parts[q].size (); ++f)
-        angles.push_back (Eigen::AngleAxisd (parts[p][f].rotation.transpose () * parts[q][f].rotation).angle ());
-      bend = std::max (bend, percentile (angles, 0.9));
-    }
+      bend = std::max (bend, relativeTurn (parts[p], parts[q]));
   return bend;
 }
 
@@ -723,6 +706,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   settings.symmetric_seed = cones_.getSymmetricSeedTest ();
   settings.min_piece_vertices = cones_.getMinPieceVertices ();
   settings.overlap_fraction = overlap_fraction_;
+  RigidAreaSplitSettings split_settings;
+  split_settings.min_bend = minimum_bend_ * M_PI / 180.0;
   const int frame_count = intervals_.back ()->interval.end + 1;
   const double radius = joint_match_distance_ * referenceOf (*intervals_.front ()).boundingBoxDiagonal ();
   std::vector<GlobalJoint> global;
@@ -731,6 +716,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   {
     const AlignedInterval& interval = *intervals_[i];
     structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
+    if (split_two_part_areas_)
+      splitTwoPartAreas (interval, structure.segmentations.back (), split_settings);
     partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i],
                                           minimum_bend_ * M_PI / 180.0));
     const std::string name =

@@ -1,8 +1,11 @@
 #include <pcl/kinematics/kinematics/rigid_motion.h>
 
+#include <pcl/kinematics/common/statistics.h>
+
 #include <ceres/ceres.h>
 #include <ceres/rotation.h>
 
+#include <Eigen/Geometry>
 #include <Eigen/SVD>
 
 #include <cmath>
@@ -180,6 +183,25 @@ sumOfResidualNorms (const RigidMotion& motion, const Vertices& from, const Verti
   for (int v : indices)
     sum += (motion.apply (from.row (v).transpose ()) - to.row (v).transpose ()).norm ();
   return sum;
+}
+
+std::vector<RigidMotion>
+areaMotions (const AlignedInterval& interval, const std::vector<int>& vertices)
+{
+  const Vertices& reference = interval.frames[interval.reference_frame - interval.interval.begin].vertices ();
+  std::vector<RigidMotion> motions;
+  for (int f = 0; f < interval.frames.size (); ++f)
+    motions.push_back (fitRigidMotion (reference, interval.frames[f].vertices (), vertices));
+  return motions;
+}
+
+double
+relativeTurn (const std::vector<RigidMotion>& a, const std::vector<RigidMotion>& b, double fraction)
+{
+  std::vector<double> angles;
+  for (std::size_t f = 0; f < a.size () && f < b.size (); ++f)
+    angles.push_back (Eigen::AngleAxisd (a[f].rotation.transpose () * b[f].rotation).angle ());
+  return angles.empty () ? 0.0 : percentile (angles, fraction);
 }
 
 }  // namespace kinematics

@@ -156,6 +156,20 @@ public:
   double
   getMinimumArticulation () const { return minimum_articulation_; }
 
+  /** \brief Whether a rigid area of Step III.ii that two rigid motions explain far better than
+    * one is split into two rigid areas and a non-rigid band between them (splitTwoPartAreas ();
+    * default true; false: the paper's areas). Beyond the paper: where one ring of the annuli
+    * holds both sides of a joint (the groin, the armpit), the merge-error clustering cannot
+    * cut there, and the hip or shoulder had no joint of its own. The two parts must turn
+    * against each other by setMinimumBend ().
+    */
+  void
+  setSplitTwoPartAreas (bool split) { split_two_part_areas_ = split; }
+
+  /** \brief Whether two-part rigid areas are split. */
+  bool
+  getSplitTwoPartAreas () const { return split_two_part_areas_; }
+
   /** \brief A joint (not a tip) measured in fewer intervals than this is dropped, its bones
     * contracted (default 2, capped at the number of intervals; 1: keep every joint). Contact
     * cuts a sequence into short intervals whose own non-rigid areas, unpaired with any other
@@ -202,6 +216,7 @@ private:
   double minimum_bend_ = kDefaultMinimumBend;
   double minimum_articulation_ = kDefaultMinimumArticulation;
   int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
+  bool split_two_part_areas_ = true;
   ProgressCallback progress_;
 };
 

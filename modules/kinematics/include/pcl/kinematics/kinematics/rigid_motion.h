@@ -1,5 +1,6 @@
 #pragma once
 
+#include <pcl/kinematics/common/aligned_interval.h>
 #include <pcl/kinematics/common/triangle_mesh.h>
 
 #include <Eigen/Core>
@@ -103,6 +104,19 @@ fitRigidMotion (const Vertices& from, const Vertices& to, const std::vector<int>
 double
 sumOfResidualNorms (const RigidMotion& motion, const Vertices& from, const Vertices& to,
                     const std::vector<int>& indices);
+
+/** \brief The least-squares rigid motion of \a vertices from the interval's reference frame to
+  * each of its frames: result[i] moves the reference mesh to frame interval.begin + i.
+  */
+std::vector<RigidMotion>
+areaMotions (const AlignedInterval& interval, const std::vector<int>& vertices);
+
+/** \brief How far two parts turn against each other over a sequence: the \a fraction quantile
+  * over the frames f of the angle of a[f]^-1 b[f] (radians). A quantile, not the largest, so
+  * that one badly aligned frame does not make a joint.
+  */
+double
+relativeTurn (const std::vector<RigidMotion>& a, const std::vector<RigidMotion>& b, double fraction = 0.9);
 
 }  // namespace kinematics
 }  // namespace pcl

@@ -1,0 +1,243 @@
+#include <pcl/kinematics/kinematics/rigid_area_split.h>
+
+#include <pcl/kinematics/common/statistics.h>
+
+#include <algorithm>
+#include <deque>
+#include <numeric>
+
+namespace pcl {
+namespace kinematics {
+namespace {
+
+/** Mean over the interval's frames of the squared residual of each of \a vertices under
+  * \a motions. */
+std::vector<double>
+vertexResiduals (const AlignedInterval& interval, const std::vector<int>& vertices,
+                 const std::vector<RigidMotion>& motions)
+{
+  const TriangleMesh& reference = interval.frames[interval.reference_frame - interval.interval.begin];
+  std::vector<double> residuals (vertices.size (), 0.0);
+  for (int f = 0; f < interval.frames.size (); ++f)
+    for (std::size_t i = 0; i < vertices.size (); ++i)
+      residuals[i] += (motions[f].apply (reference.vertex (vertices[i])) - interval.frames[f].vertex (vertices[i])).squaredNorm ();
+  for (double& r : residuals)
+    r /= static_cast<double> (interval.frames.size ());
+  return residuals;
+}
+
+/** The vertices of \a vertices (ascending) for which \a in_part holds (indexed like
+  * \a vertices) and that are connected to \a seed through such vertices along mesh edges. */
+std::vector<bool>
+componentOf (const MeshTopology& topology, const std::vector<int>& vertices, const std::vector<bool>& in_part,
+             std::size_t seed)
+{
+  std::vector<bool> reached (vertices.size (), false);
+  std::deque<std::size_t> queue{seed};
+  reached[seed] = true;
+  while (!queue.empty ())
+  {
+    const int v = vertices[queue.front ()];
+    queue.pop_front ();
+    for (int i = topology.neighborOffsets ()[v]; i < topology.neighborOffsets ()[v + 1]; ++i)
+    {
+      const auto found = std::lower_bound (vertices.begin (), vertices.end (), topology.neighbors ()[i]);
+      if (found == vertices.end () || *found != topology.neighbors ()[i])
+        continue;
+      const auto w = static_cast<std::size_t> (found - vertices.begin ());
+      if (in_part[w] && !reached[w])
+      {
+        reached[w] = true;
+        queue.push_back (w);
+      }
+    }
+  }
+  return reached;
+}
+
+/** The largest connected piece of the vertices marked in \a in_part. */
+std::vector<bool>
+largestComponent (const MeshTopology& topology, const std::vector<int>& vertices, const std::vector<bool>& in_part)
+{
+  std::vector<bool> seen (vertices.size (), false), largest (vertices.size (), false);
+  std::size_t largest_size = 0;
+  for (std::size_t i = 0; i < vertices.size (); ++i)
+  {
+    if (!in_part[i] || seen[i])
+      continue;
+    const std::vector<bool> piece = componentOf (topology, vertices, in_part, i);
+    const auto size = static_cast<std::size_t> (std::count (piece.begin (), piece.end (), true));
+    for (std::size_t j = 0; j < vertices.size (); ++j)
+      seen[j] = seen[j] || piece[j];
+    if (size > largest_size)
+    {
+      largest_size = size;
+      largest = piece;
+    }
+  }
+  return largest;
+}
+
+std::vector<int>
+subset (const std::vector<int>& vertices, const std::vector<bool>& keep, bool value)
+{
+  std::vector<int> selected;
+  for (std::size_t i = 0; i < vertices.size (); ++i)
+    if (keep[i] == value)
+      selected.push_back (vertices[i]);
+  return selected;
+}
+
+/** A rigid area divided between two motions. */
+struct TwoParts
+{
+  std::vector<bool> second;  // indexed like the area's vertices
+  std::vector<RigidMotion> first_motions, second_motions;
+  double residual = 0.0;     // summed over the area, each vertex under its part's motion
+};
+
+/** Two-motion segmentation of \a vertices by alternation: the second part starts as the
+  * quarter of the area nearest (in the reference) to the vertex the one motion explains worst;
+  * then every vertex goes to the motion that explains it better, each part is cut to its
+  * largest connected piece (a rigid part is one piece of surface), and both motions are
+  * refitted. */
+TwoParts
+splitByMotion (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<double>& residuals)
+{
+  const TriangleMesh& reference = interval.frames[interval.reference_frame - interval.interval.begin];
+  const MeshTopology& topology = reference.topology ();
+  const std::size_t n = vertices.size ();
+  const std::size_t worst = static_cast<std::size_t> (std::max_element (residuals.begin (), residuals.end ()) - residuals.begin ());
+  std::vector<double> distance (n);
+  for (std::size_t i = 0; i < n; ++i)
+    distance[i] = (reference.vertex (vertices[i]) - reference.vertex (vertices[worst])).squaredNorm ();
+  std::vector<double> sorted = distance;
+  std::nth_element (sorted.begin (), sorted.begin () + n / 4, sorted.end ());
+  TwoParts parts;
+  parts.second.resize (n);
+  for (std::size_t i = 0; i < n; ++i)
+    parts.second[i] = distance[i] <= sorted[n / 4];
+
+  constexpr int kRounds = 8;
+  for (int round = 0; round < kRounds; ++round)
+  {
+    parts.first_motions = areaMotions (interval, subset (vertices, parts.second, false));
+    parts.second_motions = areaMotions (interval, subset (vertices, parts.second, true));
+    const std::vector<double> first = vertexResiduals (interval, vertices, parts.first_motions);
+    const std::vector<double> second = vertexResiduals (interval, vertices, parts.second_motions);
+    std::vector<bool> assigned (n);
+    for (std::size_t i = 0; i < n; ++i)
+      assigned[i] = second[i] < first[i];
+    std::vector<bool> second_piece = largestComponent (topology, vertices, assigned);
+    std::vector<bool> not_second (n);
+    for (std::size_t i = 0; i < n; ++i)
+      not_second[i] = !second_piece[i];
+    const std::vector<bool> first_piece = largestComponent (topology, vertices, not_second);
+    for (std::size_t i = 0; i < n; ++i)
+      second_piece[i] = !first_piece[i];
+    parts.residual = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      parts.residual += second_piece[i] ? second[i] : first[i];
+    if (second_piece == parts.second)
+      break;
+    parts.second = std::move (second_piece);
+  }
+  return parts;
+}
+
+/** The vertices of either part with a mesh neighbour in the other: the non-rigid band. */
+std::vector<bool>
+borderBand (const MeshTopology& topology, const std::vector<int>& vertices, const std::vector<bool>& second)
+{
+  std::vector<bool> band (vertices.size (), false);
+  for (std::size_t i = 0; i < vertices.size (); ++i)
+  {
+    const int v = vertices[i];
+    for (int k = topology.neighborOffsets ()[v]; k < topology.neighborOffsets ()[v + 1]; ++k)
+    {
+      const auto found = std::lower_bound (vertices.begin (), vertices.end (), topology.neighbors ()[k]);
+      if (found != vertices.end () && *found == topology.neighbors ()[k]
+          && second[static_cast<std::size_t> (found - vertices.begin ())] != second[i])
+        band[i] = true;
+    }
+  }
+  return band;
+}
+
+}  // namespace
+
+int
+splitTwoPartAreas (const AlignedInterval& interval, IntervalSegmentation& segmentation,
+                   const RigidAreaSplitSettings& settings)
+{
+  const MeshTopology& topology = interval.frames[interval.reference_frame - interval.interval.begin].topology ();
+  std::vector<SurfaceArea>& areas = segmentation.areas;
+  auto is_candidate = [&] (const SurfaceArea& area) {
+    return area.kind == AreaKind::Rigid && area.vertices.size () >= 2 * static_cast<std::size_t> (settings.min_vertices);
+  };
+  auto mean_residual = [&] (const std::vector<int>& vertices, std::vector<double>& residuals) {
+    residuals = vertexResiduals (interval, vertices, areaMotions (interval, vertices));
+    return std::accumulate (residuals.begin (), residuals.end (), 0.0) / static_cast<double> (vertices.size ());
+  };
+  // The alignment's noise: the median over the rigid areas of their mean squared residual.
+  std::vector<double> residuals, area_residuals;
+  for (const SurfaceArea& area : areas)
+    if (is_candidate (area))
+      area_residuals.push_back (mean_residual (area.vertices, residuals));
+  if (area_residuals.empty ())
+    return 0;
+  const double noise = percentile (area_residuals, 0.5);
+
+  std::deque<std::size_t> pending (areas.size ());
+  std::iota (pending.begin (), pending.end (), std::size_t{0});
+  int splits = 0;
+  while (!pending.empty ())
+  {
+    const std::size_t index = pending.front ();
+    pending.pop_front ();
+    if (!is_candidate (areas[index]))
+      continue;
+    const std::vector<int> vertices = areas[index].vertices;
+    std::vector<double> one;
+    if (mean_residual (vertices, one) <= settings.min_residual_factor * noise)
+      continue;
+    const double one_residual = std::accumulate (one.begin (), one.end (), 0.0);
+    const TwoParts parts = splitByMotion (interval, vertices, one);
+    const std::vector<bool> band = borderBand (topology, vertices, parts.second);
+    std::vector<bool> second_core (vertices.size ()), first_core (vertices.size ());
+    for (std::size_t i = 0; i < vertices.size (); ++i)
+    {
+      second_core[i] = parts.second[i] && !band[i];
+      first_core[i] = !parts.second[i] && !band[i];
+    }
+    const auto min_vertices = static_cast<std::ptrdiff_t> (settings.min_vertices);
+    if (std::count (second_core.begin (), second_core.end (), true) < min_vertices
+        || std::count (first_core.begin (), first_core.end (), true) < min_vertices
+        || parts.residual > settings.max_residual_ratio * one_residual
+        || relativeTurn (parts.first_motions, parts.second_motions) < settings.min_bend)
+      continue;
+
+    SurfaceArea second = areas[index];
+    second.label = static_cast<int> (areas.size ());
+    second.vertices = subset (vertices, second_core, true);
+    SurfaceArea joint = areas[index];
+    joint.label = second.label + 1;
+    joint.kind = AreaKind::NonRigid;
+    joint.vertices = subset (vertices, band, true);
+    areas[index].vertices = subset (vertices, first_core, true);
+    // A vertex the area shares with a non-rigid area keeps that label (labelVertices' rule).
+    for (const SurfaceArea* area : {&second, &joint})
+      for (int v : area->vertices)
+        if (segmentation.labels[v] == areas[index].label)
+          segmentation.labels[v] = area->label;
+    areas.push_back (std::move (second));
+    areas.push_back (std::move (joint));
+    pending.push_back (index);
+    pending.push_back (areas.size () - 2);
+    ++splits;
+  }
+  return splits;
+}
+
+}  // namespace kinematics
+}  // namespace pcl
