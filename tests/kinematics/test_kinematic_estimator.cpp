@@ -181,11 +181,11 @@ TEST_P (ScoredStructure, FindsTheBendingJointsWithFixedBoneLengths)
 }
 
 INSTANTIATE_TEST_SUITE_P (Bodies, ScoredStructure,
-                          // The quadruped's bar is lower: its short leg segments leave too few
-                          // annuli between two joints for a rigid cluster (doc/kinematics.md),
-                          // far from issue 6's recall of 0.85.
-                          ::testing::Values (Body{"human", 421, 0.75, 1.5}, Body{"quadruped", 422, 0.3, 2.5},
-                                             Body{"octopus", 423, 0.75, 1.5}),
+                          // Issue 6's recall bars with errors under 1%: on exact correspondence
+                          // Step III itself is accurate; what it loses after Step II is measured
+                          // in doc/kinematics.md.
+                          ::testing::Values (Body{"human", 421, 0.9, 1.0}, Body{"quadruped", 422, 0.85, 1.0},
+                                             Body{"octopus", 423, 0.85, 1.0}),
                           [] (const auto& info) { return std::string (info.param.preset); });
 
 // A joint whose two sides hardly turn against each other is no joint: raising the minimum
