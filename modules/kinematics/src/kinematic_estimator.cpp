@@ -3,7 +3,6 @@
 #include "disjoint_sets.h"
 
 #include <pcl/kinematics/common/exceptions.h>
-#include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/joint_tree.h>
@@ -706,8 +705,9 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   settings.symmetric_seed = cones_.getSymmetricSeedTest ();
   settings.min_piece_vertices = cones_.getMinPieceVertices ();
   settings.overlap_fraction = overlap_fraction_;
+  const double min_bend = minimum_bend_ * M_PI / 180.0;
   RigidAreaSplitSettings split_settings;
-  split_settings.min_bend = minimum_bend_ * M_PI / 180.0;
+  split_settings.min_bend = min_bend;
   const int frame_count = intervals_.back ()->interval.end + 1;
   const double radius = joint_match_distance_ * referenceOf (*intervals_.front ()).boundingBoxDiagonal ();
   std::vector<GlobalJoint> global;
@@ -718,8 +718,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
     if (split_two_part_areas_)
       splitTwoPartAreas (interval, structure.segmentations.back (), split_settings);
-    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i],
-                                          minimum_bend_ * M_PI / 180.0));
+    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i], min_bend));
     const std::string name =
         "interval [" + std::to_string (interval.interval.begin) + ", " + std::to_string (interval.interval.end) + "]";
     if (partials.back ().joints.empty ())

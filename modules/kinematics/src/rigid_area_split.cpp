@@ -175,18 +175,22 @@ splitTwoPartAreas (const AlignedInterval& interval, IntervalSegmentation& segmen
   auto is_candidate = [&] (const SurfaceArea& area) {
     return area.kind == AreaKind::Rigid && area.vertices.size () >= 2 * static_cast<std::size_t> (settings.min_vertices);
   };
-  auto mean_residual = [&] (const std::vector<int>& vertices, std::vector<double>& residuals) {
-    residuals = vertexResiduals (interval, vertices, areaMotions (interval, vertices));
-    return std::accumulate (residuals.begin (), residuals.end (), 0.0) / static_cast<double> (vertices.size ());
+  // Each candidate's one-motion residuals; the alignment's noise is the median over them of
+  // their mean.
+  std::vector<std::vector<double>> one_motion (areas.size ());
+  std::vector<double> area_means;
+  auto mean = [] (const std::vector<double>& values) {
+    return std::accumulate (values.begin (), values.end (), 0.0) / static_cast<double> (values.size ());
   };
-  // The alignment's noise: the median over the rigid areas of their mean squared residual.
-  std::vector<double> residuals, area_residuals;
-  for (const SurfaceArea& area : areas)
-    if (is_candidate (area))
-      area_residuals.push_back (mean_residual (area.vertices, residuals));
-  if (area_residuals.empty ())
+  for (std::size_t a = 0; a < areas.size (); ++a)
+    if (is_candidate (areas[a]))
+    {
+      one_motion[a] = vertexResiduals (interval, areas[a].vertices, areaMotions (interval, areas[a].vertices));
+      area_means.push_back (mean (one_motion[a]));
+    }
+  if (area_means.empty ())
     return 0;
-  const double noise = percentile (area_residuals, 0.5);
+  const double noise = percentile (area_means, 0.5);
 
   std::deque<std::size_t> pending (areas.size ());
   std::iota (pending.begin (), pending.end (), std::size_t{0});
@@ -198,10 +202,13 @@ splitTwoPartAreas (const AlignedInterval& interval, IntervalSegmentation& segmen
     if (!is_candidate (areas[index]))
       continue;
     const std::vector<int> vertices = areas[index].vertices;
-    std::vector<double> one;
-    if (mean_residual (vertices, one) <= settings.min_residual_factor * noise)
+    if (one_motion[index].empty ())  // a part of an earlier split
+      one_motion[index] = vertexResiduals (interval, vertices, areaMotions (interval, vertices));
+    const std::vector<double> one = std::move (one_motion[index]);
+    one_motion[index].clear ();
+    const double one_mean = mean (one);
+    if (one_mean <= settings.min_residual_factor * noise)
       continue;
-    const double one_residual = std::accumulate (one.begin (), one.end (), 0.0);
     const TwoParts parts = splitByMotion (interval, vertices, one);
     const std::vector<bool> band = borderBand (topology, vertices, parts.second);
     std::vector<bool> second_core (vertices.size ()), first_core (vertices.size ());
@@ -213,7 +220,7 @@ splitTwoPartAreas (const AlignedInterval& interval, IntervalSegmentation& segmen
     const auto min_vertices = static_cast<std::ptrdiff_t> (settings.min_vertices);
     if (std::count (second_core.begin (), second_core.end (), true) < min_vertices
         || std::count (first_core.begin (), first_core.end (), true) < min_vertices
-        || parts.residual > settings.max_residual_ratio * one_residual
+        || parts.residual > settings.max_residual_ratio * one_mean * static_cast<double> (vertices.size ())
         || relativeTurn (parts.first_motions, parts.second_motions) < settings.min_bend)
       continue;
 
@@ -232,6 +239,7 @@ splitTwoPartAreas (const AlignedInterval& interval, IntervalSegmentation& segmen
           segmentation.labels[v] = area->label;
     areas.push_back (std::move (second));
     areas.push_back (std::move (joint));
+    one_motion.resize (areas.size ());
     pending.push_back (index);
     pending.push_back (areas.size () - 2);
     ++splits;
