@@ -155,6 +155,7 @@ TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAre
   EXPECT_EQ (tips, report["alignment"]["intervals"][0]["leaf_count"].get<int> ());
   EXPECT_LE (tips, 5);
   EXPECT_EQ (report["skeleton"]["joints"].get<int> (), estimate.jointCount ());
+  EXPECT_TRUE (report["parameters"]["skeleton"]["split_areas"].get<bool> ());
   EXPECT_TRUE (report["timings"].contains ("kinematics"));
   io::MeshAttributes attributes;
   io::loadMesh ((out / "labels" / "interval_00.ply").string (), &attributes);
@@ -229,7 +230,7 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
 {
   const fs::path frames = makeFrames ();
   for (const char* options : {"--mu sometimes", "--bins 1", "--threads -3", "--stop-after everything",
-                              "--theta-r -1", "--theta-r often", "--no-such-option"})
+                              "--theta-r -1", "--theta-r often", "--split-areas maybe", "--no-such-option"})
   {
     const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " " + options);
     EXPECT_EQ (run.exit_code, 2) << options;
