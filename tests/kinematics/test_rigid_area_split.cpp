@@ -1,4 +1,5 @@
 #include <pcl/kinematics/kinematics/rigid_area_split.h>
+#include <pcl/kinematics/kinematics/rigid_motion.h>
 
 #include <gtest/gtest.h>
 

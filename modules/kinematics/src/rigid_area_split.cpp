@@ -1,10 +1,12 @@
 #include <pcl/kinematics/kinematics/rigid_area_split.h>
 
 #include <pcl/kinematics/common/statistics.h>
+#include <pcl/kinematics/kinematics/rigid_motion.h>
 
 #include <algorithm>
 #include <deque>
 #include <numeric>
+#include <vector>
 
 namespace pcl {
 namespace kinematics {

@@ -2,9 +2,6 @@
 
 #include <pcl/kinematics/common/aligned_interval.h>
 #include <pcl/kinematics/kinematics/kinematic_structure.h>
-#include <pcl/kinematics/kinematics/rigid_motion.h>
-
-#include <vector>
 
 namespace pcl {
 namespace kinematics {
@@ -43,9 +40,10 @@ struct RigidAreaSplitSettings
   * part at the vertex it explains worst, and alternate assigning every vertex to the motion
   * that explains it better (each part kept connected) with refitting both motions.
   *
-  * A split is kept when both parts hold RigidAreaSplitSettings::min_vertices, they turn
-  * against each other by min_bend (the joint test of section 6.3.1) and the two motions
-  * leave at most max_residual_ratio of the one motion's residual.
+  * Only an area whose one motion leaves more than RigidAreaSplitSettings::min_residual_factor
+  * times the interval's noise is tried. A split is kept when both parts hold min_vertices,
+  * they turn against each other by min_bend (the joint test of section 6.3.1) and the two
+  * motions leave at most max_residual_ratio of the one motion's residual.
   * \param[in] interval Step II's interval whose reference mesh \a segmentation labels
   * \param[in,out] segmentation its areas; split areas keep their chain, new areas get new
   *                labels (after the existing ones) and SurfaceArea::joint -1
