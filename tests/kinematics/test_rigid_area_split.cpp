@@ -156,6 +156,29 @@ TEST (RigidAreaSplit, LeavesRigidAndBarelyBendingAreasAlone)
   }
 }
 
+TEST (RigidAreaSplit, PiecesThatDoNotTouchAreNotSplit)
+{
+  // One area of two separate stretches of the tube, rings [10, 30) and [45, 65), with the
+  // hinge between them: they move apart, but no joint lies between pieces that do not touch.
+  // Six clean areas around them set the noise level.
+  const AlignedInterval interval = bentTube (ringX (37), 35.0, 1e-3, 20, 5);
+  IntervalSegmentation segmentation = ringAreas (interval, {0, 5, 10, 30, 33, 41, 45, 65, 70, 75, 80});
+  SurfaceArea& pieces = segmentation.areas[2];
+  SurfaceArea& other = segmentation.areas[6];
+  for (int v : other.vertices)
+    segmentation.labels[v] = pieces.label;
+  pieces.vertices.insert (pieces.vertices.end (), other.vertices.begin (), other.vertices.end ());
+  std::sort (pieces.vertices.begin (), pieces.vertices.end ());
+  other.kind = AreaKind::NonRigid;  // its vertices now belong to the pieces
+  const std::vector<int> before = pieces.vertices;
+  // The area of rings [33, 41) holds the hinge and may be split; the pieces may not.
+  splitTwoPartAreas (interval, segmentation);
+  EXPECT_EQ (segmentation.areas[2].vertices, before);
+  for (std::size_t a = 10; a < segmentation.areas.size (); ++a)
+    for (int v : segmentation.areas[a].vertices)
+      ASSERT_FALSE (std::binary_search (before.begin (), before.end (), v)) << "area " << a << " took vertex " << v;
+}
+
 TEST (RigidAreaSplit, SplitsAnAreaWithTwoHingesIntoThreeParts)
 {
   // One area over the whole tube, bent at two places: the rings beyond the second hinge turn

@@ -219,8 +219,10 @@ splitTwoPartAreas (const AlignedInterval& interval, IntervalSegmentation& segmen
       second_core[i] = parts.second[i] && !band[i];
       first_core[i] = !parts.second[i] && !band[i];
     }
+    // Parts that do not touch (an area of separate pieces) have no joint between them.
     const auto min_vertices = static_cast<std::ptrdiff_t> (settings.min_vertices);
-    if (std::count (second_core.begin (), second_core.end (), true) < min_vertices
+    if (std::find (band.begin (), band.end (), true) == band.end ()
+        || std::count (second_core.begin (), second_core.end (), true) < min_vertices
         || std::count (first_core.begin (), first_core.end (), true) < min_vertices
         || parts.residual > settings.max_residual_ratio * one_mean * static_cast<double> (vertices.size ())
         || relativeTurn (parts.first_motions, parts.second_motions) < settings.min_bend)
