@@ -100,9 +100,10 @@ struct TwoParts
 
 /** Two-motion segmentation of \a vertices by alternation: the second part starts as the
   * quarter of the area nearest (in the reference) to the vertex the one motion explains worst;
-  * then every vertex goes to the motion that explains it better, each part is cut to its
-  * largest connected piece (a rigid part is one piece of surface), and both motions are
-  * refitted. */
+  * then every vertex goes to the motion that explains it better, and both motions are
+  * refitted. A rigid part is one piece of surface: the second part is cut to its largest
+  * connected piece, the first to the largest piece of the rest, and what is left over joins
+  * the second. */
 TwoParts
 splitByMotion (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<double>& residuals)
 {
