@@ -135,7 +135,9 @@ TEST (KinematicCylinders, EveryVertexEndsInARigidOrNonRigidArea)
     // Leftover crumbs join an area instead of becoming a cylinder of a few vertices, whose
     // motion would be fitted to noise.
     if (area.chain_kind == ChainKind::Cylinder)
+    {
       EXPECT_GE (area.vertices.size (), 10u) << "area " << area.label;
+    }
     for (int v : area.vertices)
       covered[v] = true;
   }
