@@ -55,7 +55,7 @@ writeLabelMeshes (const std::vector<AlignedInterval>& aligned, const std::vector
       attributes.colors.push_back (colourOfLabel (label));
     char name[48];
     std::snprintf (name, sizeof (name), "interval_%02zu.ply", i);
-    io::saveMesh ((folder / name).string (), interval.frames[interval.reference_frame - interval.interval.begin],
+    io::saveMesh ((folder / name).string (), interval.referenceMesh (),
                   attributes);
   }
 }

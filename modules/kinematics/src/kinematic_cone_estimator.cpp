@@ -71,12 +71,6 @@ struct IntervalWork
   std::vector<bool> rejected;
 };
 
-const TriangleMesh&
-referenceOf (const AlignedInterval& interval)
-{
-  return interval.frames[interval.reference_frame - interval.interval.begin];
-}
-
 /** Section 6.1.1.2: mutual nearest leaves at the boundary frames, the last frame of \a a and
   * the first of \a b. Unlike section 5.1's tracking, normals are not compared: the theta
   * test judges the pairs, and an erroneous leaf (on the side of a limb) has a normal unlike
@@ -223,7 +217,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
       throw KinematicsException ("kinematic cones: interval " + std::to_string (i) + " is null");
     const AlignedInterval& interval = *intervals_[i];
     validateInterval (interval, static_cast<int> (i));
-    const TriangleMesh& reference = referenceOf (interval);
+    const TriangleMesh& reference = interval.referenceMesh ();
     GeodesicDistance geodesic (reference, geodesic_method_);
     Eigen::VectorXd distances;
     work[i].input = &interval;
@@ -292,7 +286,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     for (std::size_t i = 0; i + 1 < work.size (); ++i)
     {
       const double theta
-          = leaf_match_distance_ * referenceOf (*work[i].input).boundingBoxDiagonal ();
+          = leaf_match_distance_ * work[i].input->referenceMesh ().boundingBoxDiagonal ();
       const TriangleMesh& end = work[i].input->frames[work[i].input->frames.size () - 1];
       const TriangleMesh& begin = work[i + 1].input->frames[0];
       for (const auto& [a, b] : matchLeaves (work[i], work[i + 1]))
@@ -334,7 +328,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   for (IntervalWork& w : work)
   {
     const AlignedInterval& interval = *w.input;
-    const double floor_per_vertex = noise_floor_ * referenceOf (interval).boundingBoxDiagonal ();
+    const double floor_per_vertex = noise_floor_ * interval.referenceMesh ().boundingBoxDiagonal ();
     const std::vector<std::pair<int, int>> pairs = motionFramePairs (
         interval.frames.size (), frame_step_,
         compare_with_reference_ ? interval.reference_frame - interval.interval.begin : -1);
@@ -381,7 +375,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   std::map<int, std::vector<std::vector<bool>>> flags_of_track;
   for (std::size_t i = 0; i < work.size (); ++i)
   {
-    const TriangleMesh& reference = referenceOf (*work[i].input);
+    const TriangleMesh& reference = work[i].input->referenceMesh ();
     for (std::size_t c = 0; c < work[i].cones.size (); ++c)
     {
       if (work[i].rejected[c])
@@ -410,7 +404,7 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
   for (std::size_t i = 0; i < work.size (); ++i)
   {
     const AlignedInterval& interval = *work[i].input;
-    const TriangleMesh& reference = referenceOf (interval);
+    const TriangleMesh& reference = interval.referenceMesh ();
     IntervalCones out;
     out.interval = interval.interval;
     out.reference_frame = interval.reference_frame;

@@ -148,7 +148,7 @@ IntervalSegmentation
 growKinematicCylinders (const AlignedInterval& interval, const IntervalCones& cones,
                         const CylinderSettings& settings)
 {
-  const TriangleMesh& reference = interval.frames[interval.reference_frame - interval.interval.begin];
+  const TriangleMesh& reference = interval.referenceMesh ();
   const int n = reference.vertexCount ();
   IntervalSegmentation segmentation;
   segmentation.interval = interval.interval;

@@ -57,19 +57,13 @@ struct PartialStructure
   bool all_stiff = false;
 };
 
-const TriangleMesh&
-referenceOf (const AlignedInterval& interval)
-{
-  return interval.frames[interval.reference_frame - interval.interval.begin];
-}
-
 /** Area-weighted centroid of \a vertices in every frame of \a interval (section 6.3.1: a joint
   * is the centroid of its non-rigid area). Weights come from the reference mesh, so that a
   * denser triangulation on one side of a ring does not pull the centroid there. */
 std::vector<Eigen::Vector3d>
 centroidTrack (const AlignedInterval& interval, const std::vector<int>& vertices)
 {
-  const Eigen::VectorXd& weights = referenceOf (interval).vertexAreas ();
+  const Eigen::VectorXd& weights = interval.referenceMesh ().vertexAreas ();
   double total = 0.0;
   for (int v : vertices)
     total += weights[v];
@@ -269,7 +263,7 @@ PartialStructure
 partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation,
                   const IntervalCones& cones, double min_bend)
 {
-  const TriangleMesh& reference = referenceOf (interval);
+  const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
   const int area_count = static_cast<int> (areas.size ());
   const std::set<std::pair<int, int>> adjacent = adjacentAreas (reference, areas);
@@ -360,7 +354,7 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
       motions.push_back (found->second);
     }
     const Eigen::Vector3d pivot = insideArea (fitJointPivot (motions, centroids[reference_index]),
-                                              referenceOf (interval), joint_vertices[j], centroids[reference_index]);
+                                              interval.referenceMesh (), joint_vertices[j], centroids[reference_index]);
     LocalJoint joint;
     for (int f = 0; f < interval.frames.size (); ++f)
       joint.positions.push_back (pivotInFrame (motions, pivot, f));
@@ -368,7 +362,7 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     partial.joints.push_back (std::move (joint));
   }
 
-  placeOnCones (cones, areas, referenceOf (interval).vertexCount (), partial);
+  placeOnCones (cones, areas, interval.referenceMesh ().vertexCount (), partial);
 
   removeStiffJoints (partial, joint_vertices, areas, min_bend);
 
@@ -709,7 +703,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   RigidAreaSplitSettings split_settings;
   split_settings.min_bend = min_bend;
   const int frame_count = intervals_.back ()->interval.end + 1;
-  const double radius = joint_match_distance_ * referenceOf (*intervals_.front ()).boundingBoxDiagonal ();
+  const double radius = joint_match_distance_ * intervals_.front ()->referenceMesh ().boundingBoxDiagonal ();
   std::vector<GlobalJoint> global;
   std::vector<PartialStructure> partials;
   for (std::size_t i = 0; i < intervals_.size (); ++i)

@@ -18,7 +18,7 @@ std::vector<double>
 vertexResiduals (const AlignedInterval& interval, const std::vector<int>& vertices,
                  const std::vector<RigidMotion>& motions)
 {
-  const TriangleMesh& reference = interval.frames[interval.reference_frame - interval.interval.begin];
+  const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<double> residuals (vertices.size (), 0.0);
   for (int f = 0; f < interval.frames.size (); ++f)
     for (std::size_t i = 0; i < vertices.size (); ++i)
@@ -107,7 +107,7 @@ struct TwoParts
 TwoParts
 splitByMotion (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<double>& residuals)
 {
-  const TriangleMesh& reference = interval.frames[interval.reference_frame - interval.interval.begin];
+  const TriangleMesh& reference = interval.referenceMesh ();
   const MeshTopology& topology = reference.topology ();
   const std::size_t n = vertices.size ();
   const std::size_t worst = static_cast<std::size_t> (std::max_element (residuals.begin (), residuals.end ()) - residuals.begin ());
@@ -173,7 +173,7 @@ int
 splitTwoPartAreas (const AlignedInterval& interval, IntervalSegmentation& segmentation,
                    const RigidAreaSplitSettings& settings)
 {
-  const MeshTopology& topology = interval.frames[interval.reference_frame - interval.interval.begin].topology ();
+  const MeshTopology& topology = interval.referenceMesh ().topology ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
   auto is_candidate = [&] (const SurfaceArea& area) {
     return area.kind == AreaKind::Rigid && area.vertices.size () >= 2 * static_cast<std::size_t> (settings.min_vertices);

@@ -188,7 +188,7 @@ sumOfResidualNorms (const RigidMotion& motion, const Vertices& from, const Verti
 std::vector<RigidMotion>
 areaMotions (const AlignedInterval& interval, const std::vector<int>& vertices)
 {
-  const Vertices& reference = interval.frames[interval.reference_frame - interval.interval.begin].vertices ();
+  const Vertices& reference = interval.referenceMesh ().vertices ();
   std::vector<RigidMotion> motions;
   for (int f = 0; f < interval.frames.size (); ++f)
     motions.push_back (fitRigidMotion (reference, interval.frames[f].vertices (), vertices));

@@ -39,6 +39,11 @@ struct AlignedInterval
     * all frames share the reference topology (frames.sharesConnectivity () is true).
     */
   MeshSequence frames;
+  /** \brief The reference frame's mesh, frames[reference_frame - interval.begin], whose vertex
+    * indices every per-vertex result of the interval refers to.
+    */
+  const TriangleMesh&
+  referenceMesh () const { return frames[reference_frame - interval.begin]; }
   /** \brief The interval's leaves, tracked through all of its frames. */
   std::vector<Leaf> leaves;
   /** \brief residuals[i]: mean distance from frames[i] to the input surface of that frame
