@@ -1,6 +1,7 @@
 #include <pcl/kinematics/kinematics/rigid_area_split.h>
 
 #include <pcl/kinematics/common/statistics.h>
+#include <pcl/kinematics/kinematics/annulus_partition.h>
 #include <pcl/kinematics/kinematics/rigid_motion.h>
 
 #include <algorithm>
@@ -28,58 +29,6 @@ vertexResiduals (const AlignedInterval& interval, const std::vector<int>& vertic
   return residuals;
 }
 
-/** The vertices of \a vertices (ascending) for which \a in_part holds (indexed like
-  * \a vertices) and that are connected to \a seed through such vertices along mesh edges. */
-std::vector<bool>
-componentOf (const MeshTopology& topology, const std::vector<int>& vertices, const std::vector<bool>& in_part,
-             std::size_t seed)
-{
-  std::vector<bool> reached (vertices.size (), false);
-  std::deque<std::size_t> queue{seed};
-  reached[seed] = true;
-  while (!queue.empty ())
-  {
-    const int v = vertices[queue.front ()];
-    queue.pop_front ();
-    for (int i = topology.neighborOffsets ()[v]; i < topology.neighborOffsets ()[v + 1]; ++i)
-    {
-      const auto found = std::lower_bound (vertices.begin (), vertices.end (), topology.neighbors ()[i]);
-      if (found == vertices.end () || *found != topology.neighbors ()[i])
-        continue;
-      const auto w = static_cast<std::size_t> (found - vertices.begin ());
-      if (in_part[w] && !reached[w])
-      {
-        reached[w] = true;
-        queue.push_back (w);
-      }
-    }
-  }
-  return reached;
-}
-
-/** The largest connected piece of the vertices marked in \a in_part. */
-std::vector<bool>
-largestComponent (const MeshTopology& topology, const std::vector<int>& vertices, const std::vector<bool>& in_part)
-{
-  std::vector<bool> seen (vertices.size (), false), largest (vertices.size (), false);
-  std::size_t largest_size = 0;
-  for (std::size_t i = 0; i < vertices.size (); ++i)
-  {
-    if (!in_part[i] || seen[i])
-      continue;
-    const std::vector<bool> piece = componentOf (topology, vertices, in_part, i);
-    const auto size = static_cast<std::size_t> (std::count (piece.begin (), piece.end (), true));
-    for (std::size_t j = 0; j < vertices.size (); ++j)
-      seen[j] = seen[j] || piece[j];
-    if (size > largest_size)
-    {
-      largest_size = size;
-      largest = piece;
-    }
-  }
-  return largest;
-}
-
 std::vector<int>
 subset (const std::vector<int>& vertices, const std::vector<bool>& keep, bool value)
 {
@@ -88,6 +37,22 @@ subset (const std::vector<int>& vertices, const std::vector<bool>& keep, bool va
     if (keep[i] == value)
       selected.push_back (vertices[i]);
   return selected;
+}
+
+/** Marks, among \a vertices (ascending), the largest connected piece of those marked in
+  * \a in_part. */
+std::vector<bool>
+largestPiece (const TriangleMesh& mesh, const std::vector<int>& vertices, const std::vector<bool>& in_part)
+{
+  const std::vector<std::vector<int>> pieces = connectedPieces (mesh, subset (vertices, in_part, true));
+  std::vector<bool> largest (vertices.size (), false);
+  if (pieces.empty ())
+    return largest;
+  const std::vector<int>& piece = *std::max_element (
+      pieces.begin (), pieces.end (), [] (const auto& x, const auto& y) { return x.size () < y.size (); });
+  for (std::size_t i = 0; i < vertices.size (); ++i)
+    largest[i] = std::binary_search (piece.begin (), piece.end (), vertices[i]);
+  return largest;
 }
 
 /** A rigid area divided between two motions. */
@@ -108,7 +73,6 @@ TwoParts
 splitByMotion (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<double>& residuals)
 {
   const TriangleMesh& reference = interval.referenceMesh ();
-  const MeshTopology& topology = reference.topology ();
   const std::size_t n = vertices.size ();
   const std::size_t worst = static_cast<std::size_t> (std::max_element (residuals.begin (), residuals.end ()) - residuals.begin ());
   std::vector<double> distance (n);
@@ -131,11 +95,11 @@ splitByMotion (const AlignedInterval& interval, const std::vector<int>& vertices
     std::vector<bool> assigned (n);
     for (std::size_t i = 0; i < n; ++i)
       assigned[i] = second[i] < first[i];
-    std::vector<bool> second_piece = largestComponent (topology, vertices, assigned);
+    std::vector<bool> second_piece = largestPiece (reference, vertices, assigned);
     std::vector<bool> not_second (n);
     for (std::size_t i = 0; i < n; ++i)
       not_second[i] = !second_piece[i];
-    const std::vector<bool> first_piece = largestComponent (topology, vertices, not_second);
+    const std::vector<bool> first_piece = largestPiece (reference, vertices, not_second);
     for (std::size_t i = 0; i < n; ++i)
       second_piece[i] = !first_piece[i];
     parts.residual = 0.0;
