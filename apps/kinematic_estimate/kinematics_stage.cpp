@@ -199,12 +199,10 @@ runConeStage (const std::vector<AlignedInterval>& aligned, const KinematicsStage
   reportCones (result, options, report);
 }
 
-void
-runSkeletonStage (const std::vector<AlignedInterval>& aligned, const KinematicsStageOptions& options,
-                  const std::string& source, const std::string& output_dir, const ProgressCallback& progress,
-                  RunReport& report)
+KinematicStructure
+estimateStructure (const std::vector<AlignedInterval>& aligned, const KinematicsStageOptions& options,
+                   const ProgressCallback& progress)
 {
-  report.beginStage ("kinematics");
   KinematicEstimator estimator;
   estimator.setConeEstimator (configureCones (options));
   estimator.setMinimumBend (options.minimum_bend);
@@ -214,13 +212,19 @@ runSkeletonStage (const std::vector<AlignedInterval>& aligned, const KinematicsS
   estimator.setInputIntervals (aligned);
   estimator.setProgressCallback (progress);
   KinematicStructure structure;
+  estimator.estimate (structure);
+  return structure;
+}
+
+void
+writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStructure structure,
+                    const KinematicsStageOptions& options, const std::string& source, const std::string& output_dir,
+                    RunReport& report)
+{
   report.json ()["parameters"]["skeleton"] = {{"minimum_bend", options.minimum_bend},
                                               {"minimum_articulation", options.minimum_articulation},
                                               {"split_areas", options.split_areas},
                                               {"minimum_intervals", options.minimum_intervals}};
-  estimator.estimate (structure);
-  structure.skeleton.source = source;
-
   std::vector<std::vector<int>> labels;
   for (const IntervalSegmentation& segmentation : structure.segmentations)
     labels.push_back (segmentation.labels);
@@ -230,6 +234,7 @@ runSkeletonStage (const std::vector<AlignedInterval>& aligned, const KinematicsS
   report.json ()["skeleton"] = describeSkeleton (structure);
   for (const std::string& warning : structure.warnings)
     report.warn ("kinematics: " + warning);
+  structure.skeleton.source = source;
   structure.measured.source = source;
   io::writeSkeleton ((std::filesystem::path (output_dir) / "measured_skeleton.json").string (), structure.measured);
   io::writeSkeleton ((std::filesystem::path (output_dir) / "skeleton.json").string (), structure.skeleton);

@@ -58,15 +58,23 @@ void
 runConeStage (const std::vector<AlignedInterval>& aligned, const KinematicsStageOptions& options,
               const std::string& output_dir, const ProgressCallback& progress, RunReport& report);
 
-/** \brief Runs the whole of Step III (KinematicEstimator): like runConeStage, but the label
-  * meshes show the areas of the cones and cylinders (every vertex labelled), report.json gains
-  * the "segmentation" and "skeleton" sections, and the structure is written, last, to
-  * DIR/skeleton.json with \a source as its source.
+/** \brief Runs the whole of Step III (KinematicEstimator) on Step II's intervals with the
+  * settings of \a options.
+  */
+KinematicStructure
+estimateStructure (const std::vector<AlignedInterval>& aligned, const KinematicsStageOptions& options,
+                   const ProgressCallback& progress);
+
+/** \brief Writes what estimateStructure () found: like runConeStage's label meshes, but
+  * showing the areas of the cones and cylinders (every vertex labelled); report.json gains the
+  * "segmentation" and "skeleton" sections, and the structure is written, last, to
+  * DIR/skeleton.json (and the unfixed joints to DIR/measured_skeleton.json) with \a source as
+  * its source.
   */
 void
-runSkeletonStage (const std::vector<AlignedInterval>& aligned, const KinematicsStageOptions& options,
-                  const std::string& source, const std::string& output_dir, const ProgressCallback& progress,
-                  RunReport& report);
+writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStructure structure,
+                    const KinematicsStageOptions& options, const std::string& source, const std::string& output_dir,
+                    RunReport& report);
 
 }  // namespace apps
 }  // namespace kinematics

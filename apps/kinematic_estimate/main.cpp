@@ -14,9 +14,12 @@
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/topology/topology_segmenter.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <regex>
 #include <thread>
 
@@ -51,7 +54,7 @@ struct Options
   double leaf_radius = LeafDetector ().getRadius ();
   double leaf_prominence = LeafDetector ().getMinimumProminence ();
   int arap_iterations = GeodesicAligner ().getArapIterations ();
-  double constraint_weight = GeodesicAligner ().getConstraintWeight ();
+  std::string constraint_weight = "auto";
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
   int max_bridged_frames = GeodesicAligner ().getMaxBridgedFrames ();
   double guess_weight = GeodesicAligner ().getGuessWeight ();
@@ -167,14 +170,13 @@ point (const Eigen::Vector3d& p)
   return nlohmann::json::array ({p.x (), p.y (), p.z ()});
 }
 
-/** Step II: the aligned meshes as DIR/aligned/frame_NNNN.ply (one per input frame) and the
-  * "alignment" section of the report. */
+/** Step II with ARAP constraint weight \a constraint_weight; \a leaf_counts receives the
+  * leaves detected in every frame. */
 std::vector<AlignedInterval>
-runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval>& intervals,
-              std::vector<Eigen::VectorXd> mu, const Options& options, apps::ProgressBar& bar,
-              apps::RunReport& report)
+alignIntervals (const MeshSequence::ConstPtr& sequence, const std::vector<Interval>& intervals,
+                std::vector<Eigen::VectorXd> mu, const Options& options, double constraint_weight,
+                apps::ProgressBar& bar, std::vector<int>& leaf_counts)
 {
-  report.beginStage ("alignment");
   GeodesicAligner aligner;
   aligner.setInputSequence (sequence);
   aligner.setIntervals (intervals);
@@ -182,7 +184,7 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   aligner.setLeafRadius (options.leaf_radius);
   aligner.setLeafProminence (options.leaf_prominence);
   aligner.setArapIterations (options.arap_iterations);
-  aligner.setConstraintWeight (options.constraint_weight);
+  aligner.setConstraintWeight (constraint_weight);
   aligner.setRefinementRounds (options.refinement_rounds);
   aligner.setMaxBridgedFrames (options.max_bridged_frames);
   aligner.setGuessWeight (options.guess_weight);
@@ -190,7 +192,17 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   aligner.setProgressCallback (bar.callback ());
   std::vector<AlignedInterval> aligned;
   aligner.align (aligned);
+  leaf_counts = aligner.getLeafCounts ();
+  return aligned;
+}
 
+/** Step II's results: the aligned meshes as DIR/aligned/frame_NNNN.ply (one per input frame)
+  * and the "alignment" section of the report. */
+void
+writeAlignment (const MeshSequence& input, const std::vector<AlignedInterval>& aligned,
+                const std::vector<int>& leaf_counts, const Options& options, double constraint_weight,
+                apps::RunReport& report)
+{
   // One PLY per input frame (earlier runs' results were removed by prepareOutput ()).
   const std::filesystem::path folder = std::filesystem::path (options.output) / "aligned";
   std::filesystem::create_directories (folder);
@@ -206,15 +218,14 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
   json["parameters"]["alignment"] = {{"leaf_radius", options.leaf_radius},
                                      {"leaf_prominence", options.leaf_prominence},
                                      {"arap_iterations", options.arap_iterations},
-                                     {"constraint_weight", options.constraint_weight},
+                                     {"constraint_weight", constraint_weight},
                                      {"refinement_rounds", options.refinement_rounds},
                                      {"max_bridged_frames", options.max_bridged_frames},
                                      {"guess_weight", options.guess_weight}};
   nlohmann::json section;
   section["folder"] = "aligned";
-  section["leaf_counts"] = aligner.getLeafCounts ();
+  section["leaf_counts"] = leaf_counts;
   section["intervals"] = nlohmann::json::array ();
-  const MeshSequence& input = *sequence;
   for (const AlignedInterval& result : aligned)
   {
     nlohmann::json entry;
@@ -243,7 +254,107 @@ runAlignment (const MeshSequence::ConstPtr& sequence, const std::vector<Interval
                    std::to_string (result.interval.end) + "]: " + warning);
   }
   json["alignment"] = section;
-  return aligned;
+}
+
+/** --constraint-weight "auto": the weights tried. Less ARAP stiffness (a larger weight) lets
+  * a bent limb's reference follow its matches instead of sliding along its axis, but lets a
+  * trunk's surface slide round the body; which wins depends on the body (doc/kinematics.md). */
+constexpr std::array<double, 3> kAutoConstraintWeights = {0.03, 0.05, 0.1};
+
+/** The constraint weights that --constraint-weight \a text asks for: all of
+  * kAutoConstraintWeights for "auto", otherwise the one number.
+  * \throws KinematicsException for anything else. */
+std::vector<double>
+parseConstraintWeights (const std::string& text)
+{
+  if (text == "auto")
+    return {kAutoConstraintWeights.begin (), kAutoConstraintWeights.end ()};
+  std::size_t used = 0;
+  double value = 0.0;
+  try
+  {
+    value = std::stod (text, &used);
+  }
+  catch (const std::exception&)
+  {
+    used = 0;
+  }
+  if (used == 0 || used != text.size () || !(value >= 1e-9 && value <= 1e9))
+    throw KinematicsException ("the constraint weight must be a number in [1e-9, 1e9] or 'auto', got '" + text + "'");
+  return {value};
+}
+
+/** Steps II and III with one constraint weight. */
+struct Candidate
+{
+  double constraint_weight = 0.0;
+  std::vector<AlignedInterval> aligned;
+  std::vector<int> leaf_counts;
+  std::optional<KinematicStructure> structure;
+};
+
+/** Steps II and III, and their results written. With several constraint weights, each is
+  * aligned and its structure estimated, and the one whose measured joints the fixed-length
+  * skeleton fits best (the smallest KinematicStructure::bone_fit_rms) is kept: Step II's
+  * errors show up as joints that do not stay at fixed distances. A sequence that Step II passes
+  * through (shared connectivity) does not depend on the weight, so it is run once. */
+void
+runAlignmentAndKinematics (const MeshSequence::ConstPtr& sequence, const std::vector<Interval>& intervals,
+                           const std::vector<Eigen::VectorXd>& mu, const Options& options, apps::ProgressBar& bar,
+                           apps::RunReport& report)
+{
+  const std::vector<double> weights = parseConstraintWeights (options.constraint_weight);
+  std::optional<Candidate> best;
+  nlohmann::json tried = nlohmann::json::array ();
+  std::string first_failure;
+  for (const double weight : weights)
+  {
+    Candidate candidate;
+    candidate.constraint_weight = weight;
+    report.beginStage ("alignment");
+    candidate.aligned = alignIntervals (sequence, intervals, mu, options, weight, bar, candidate.leaf_counts);
+    const bool deformed = std::any_of (candidate.aligned.begin (), candidate.aligned.end (),
+                                       [] (const AlignedInterval& a) { return a.deformed; });
+    const bool choosing = weights.size () > 1 && deformed;
+    if (options.stop_after == "skeleton" || choosing)
+    {
+      // A run that stops before the skeleton still needs it to choose the weight.
+      report.beginStage (options.stop_after == "skeleton" ? "kinematics" : "constraint_weight_choice");
+      try
+      {
+        candidate.structure = apps::estimateStructure (candidate.aligned, options.cones, bar.callback ());
+      }
+      catch (const KinematicsException& e)
+      {
+        // One weight's failure is not the run's while another weight succeeds.
+        if (!choosing)
+          throw;
+        if (first_failure.empty ())
+          first_failure = e.what ();
+        tried.push_back ({{"constraint_weight", weight}, {"error", e.what ()}});
+        continue;
+      }
+    }
+    if (choosing)
+      tried.push_back ({{"constraint_weight", weight}, {"bone_fit_rms", candidate.structure->bone_fit_rms}});
+    if (!best || (candidate.structure && candidate.structure->bone_fit_rms < best->structure->bone_fit_rms))
+      best = std::move (candidate);
+    if (!deformed)
+      break;
+  }
+  if (!best)
+    throw KinematicsException (first_failure);
+
+  writeAlignment (*sequence, best->aligned, best->leaf_counts, options, best->constraint_weight, report);
+  nlohmann::json& alignment = report.json ()["parameters"]["alignment"];
+  alignment["constraint_weight_automatic"] = options.constraint_weight == "auto";
+  if (!tried.empty ())
+    report.json ()["alignment"]["constraint_weight_candidates"] = tried;
+  if (options.stop_after == "cones")
+    apps::runConeStage (best->aligned, options.cones, options.output, bar.callback (), report);
+  else if (options.stop_after == "skeleton")
+    apps::writeSkeletonStage (best->aligned, std::move (*best->structure), options.cones,
+                              report.json ()["input"].get<std::string> (), options.output, report);
 }
 
 /** Checks the output folder before any work, and removes an earlier run's results from it so
@@ -280,14 +391,7 @@ run (const Options& options)
   std::vector<Eigen::VectorXd> mu;
   const std::vector<Interval> intervals = runTopology (sequence, options, bar, report, mu);
   if (options.stop_after != "topology")
-  {
-    const std::vector<AlignedInterval> aligned = runAlignment (sequence, intervals, std::move (mu), options, bar, report);
-    if (options.stop_after == "cones")
-      apps::runConeStage (aligned, options.cones, options.output, bar.callback (), report);
-    else if (options.stop_after == "skeleton")
-      apps::runSkeletonStage (aligned, options.cones, report.json ()["input"].get<std::string> (), options.output,
-                              bar.callback (), report);
-  }
+    runAlignmentAndKinematics (sequence, intervals, mu, options, bar, report);
   bar.finish ();
 
   const std::string report_path = (std::filesystem::path (options.output) / "report.json").string ();
@@ -369,8 +473,22 @@ main (int argc, char** argv)
       ->check (CLI::Range (1, 100000))
       ->capture_default_str ()
       ->group (step2);
-  app.add_option ("--constraint-weight", options.constraint_weight, "ARAP constraint weight lambda")
-      ->check (CLI::Range (1e-9, 1e9))
+  app.add_option ("--constraint-weight", options.constraint_weight,
+                  "ARAP constraint weight lambda, or 'auto': Steps II and III run with 0.03, 0.05 and 0.1 and keep "
+                  "the structure whose joints the fixed bone lengths fit best (Step II three times as long)")
+      ->check (CLI::Validator (
+          [] (std::string& text) {
+            try
+            {
+              parseConstraintWeights (text);
+              return std::string ();
+            }
+            catch (const KinematicsException& e)
+            {
+              return std::string (e.what ());
+            }
+          },
+          "NUMBER|auto"))
       ->capture_default_str ()
       ->group (step2);
   app.add_option ("--max-bridged-frames", options.max_bridged_frames,

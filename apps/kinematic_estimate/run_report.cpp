@@ -38,8 +38,15 @@ RunReport::endStage ()
     return;
   const double seconds =
       std::chrono::duration<double> (std::chrono::steady_clock::now () - stage_start_).count ();
-  json_["timings"][stage_] = seconds;
-  json_["stages_completed"].push_back (stage_);
+  // A stage run more than once (one per candidate constraint weight) adds up.
+  nlohmann::json& timing = json_["timings"][stage_];
+  if (timing.is_number ())
+    timing = timing.get<double> () + seconds;
+  else
+  {
+    timing = seconds;
+    json_["stages_completed"].push_back (stage_);
+  }
   stage_.clear ();
 }
 

@@ -157,6 +157,16 @@ TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAre
   EXPECT_EQ (report["skeleton"]["joints"].get<int> (), estimate.jointCount ());
   EXPECT_TRUE (report["parameters"]["skeleton"]["split_areas"].get<bool> ());
   EXPECT_TRUE (report["timings"].contains ("kinematics"));
+  // --constraint-weight auto (the default) tried every weight and kept the structure that the
+  // fixed bone lengths fit best.
+  EXPECT_TRUE (report["parameters"]["alignment"]["constraint_weight_automatic"].get<bool> ());
+  const nlohmann::json& candidates = report["alignment"]["constraint_weight_candidates"];
+  ASSERT_EQ (candidates.size (), 3u);
+  const auto kept = std::min_element (candidates.begin (), candidates.end (), [] (const auto& a, const auto& b) {
+    return a["bone_fit_rms"].template get<double> () < b["bone_fit_rms"].template get<double> ();
+  });
+  EXPECT_EQ (report["parameters"]["alignment"]["constraint_weight"], (*kept)["constraint_weight"]);
+  EXPECT_EQ (report["skeleton"]["bone_fit_rms"], (*kept)["bone_fit_rms"]);
   io::MeshAttributes attributes;
   io::loadMesh ((out / "labels" / "interval_00.ply").string (), &attributes);
   EXPECT_TRUE (std::all_of (attributes.labels.begin (), attributes.labels.end (), [] (int l) { return l >= 0; }));
@@ -169,6 +179,19 @@ TEST_F (KinematicEstimate, StoppingBeforeTheSkeletonWritesNoSkeleton)
   ASSERT_EQ (run.exit_code, 0) << run.err;
   EXPECT_FALSE (fs::exists (dir_ / "out" / "skeleton.json"));
   EXPECT_TRUE (fs::exists (dir_ / "out" / "report.json"));
+}
+
+TEST_F (KinematicEstimate, AGivenConstraintWeightAlignsOnce)
+{
+  const fs::path frames = makeFrames ();
+  const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () +
+                             " --constraint-weight 0.05");
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((dir_ / "out" / "report.json").string ()));
+  EXPECT_DOUBLE_EQ (report["parameters"]["alignment"]["constraint_weight"].get<double> (), 0.05);
+  EXPECT_FALSE (report["parameters"]["alignment"]["constraint_weight_automatic"].get<bool> ());
+  EXPECT_FALSE (report["alignment"].contains ("constraint_weight_candidates"));
+  EXPECT_TRUE (fs::exists (dir_ / "out" / "skeleton.json"));
 }
 
 TEST_F (KinematicEstimate, ARunRemovesTheResultsOfAnEarlierRun)
@@ -230,7 +253,8 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
 {
   const fs::path frames = makeFrames ();
   for (const char* options : {"--mu sometimes", "--bins 1", "--threads -3", "--stop-after everything",
-                              "--theta-r -1", "--theta-r often", "--split-areas maybe", "--no-such-option"})
+                              "--theta-r -1", "--theta-r often", "--split-areas maybe", "--constraint-weight 0",
+                              "--constraint-weight nan", "--constraint-weight 0.05x", "--no-such-option"})
   {
     const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " " + options);
     EXPECT_EQ (run.exit_code, 2) << options;
