@@ -274,11 +274,15 @@ TEST_F (KinematicEstimate, ShortRealCaptureRunsToTheEndWithFiveTips)
   const auto run = estimate ("--input " + data_dir.string () + " --output " + out.string ());
   ASSERT_EQ (run.exit_code, 0) << run.err;
   const Skeleton estimate = io::readSkeleton ((out / "skeleton.json").string ());
-  // Tips are the tree's leaves: joints with a parent and no child (a root with one child, as
-  // rigs often have, is no tip).
+  // The five extremities are tips: joints named after their leaf, with a parent and no child
+  // (a root with one child, as rigs often have, is no tip). The tree may also end in a joint
+  // that no leaf continues (doc/kinematics.md, "Real captures").
   int tips = 0;
   for (int j = 0; j < estimate.jointCount (); ++j)
-    tips += estimate.joints[j].parent >= 0 && estimate.children (j).empty () ? 1 : 0;
+    tips += estimate.joints[j].name.rfind ("leaf_", 0) == 0 && estimate.joints[j].parent >= 0 &&
+                    estimate.children (j).empty ()
+                ? 1
+                : 0;
   EXPECT_EQ (tips, 5);
   EXPECT_GT (estimate.jointCount (), tips);
 }
