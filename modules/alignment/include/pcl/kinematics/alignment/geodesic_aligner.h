@@ -53,6 +53,10 @@ namespace kinematics {
   *   the last round's; many short rounds (16 of one iteration) do better than a few long ones
   *   at the same cost;
   * - lambda is small (0.03): the reference's rigidity averages the scatter of the matches.
+  *   The best value depends on the body (a stiffer reference lets a bent limb slide along its
+  *   axis, a softer one lets a trunk slide round): kinematic_estimate --constraint-weight auto
+  *   aligns with 0.03, 0.05 and 0.1 and keeps the one whose Step III skeleton fits its fixed
+  *   bone lengths best (doc/kinematics.md).
   *
   * Measured (tests/alignment, seeds not used for tuning): correspondence error after
   * re-triangulation on 16-frame windows of 60-frame generated motions, mean 0.09-0.27% and
