@@ -30,7 +30,8 @@ public:
   void
   beginStage (const std::string& stage);
 
-  /** \brief Ends timing of the current stage and records it as completed. */
+  /** \brief Ends timing of the current stage and records it as completed; a stage timed more
+    * than once (Step II and III once per candidate constraint weight) adds up its seconds. */
   void
   endStage ();
 
