@@ -2,6 +2,7 @@
 
 #include <pcl/kinematics/common/exceptions.h>
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <unistd.h>
@@ -41,6 +42,39 @@ runApp (CLI::App& app, int argc, char** argv, const std::function<int ()>& body)
                   app.get_name ().c_str (), e.what ());
     return kExitBadInput;
   }
+}
+
+bool
+parseNumber (const std::string& text, double& value)
+{
+  std::size_t used = 0;
+  try
+  {
+    value = std::stod (text, &used);
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+  return used == text.size () && std::isfinite (value);
+}
+
+CLI::Validator
+validatorFrom (const std::function<void (const std::string&)>& parse, const std::string& description)
+{
+  return CLI::Validator (
+      [parse] (std::string& text) {
+        try
+        {
+          parse (text);
+          return std::string ();
+        }
+        catch (const std::exception& e)
+        {
+          return std::string (e.what ());
+        }
+      },
+      description);
 }
 
 }  // namespace apps

@@ -18,6 +18,18 @@ constexpr int kExitBadInput = 2;
 int
 runApp (CLI::App& app, int argc, char** argv, const std::function<int ()>& body);
 
+/** \brief \a text as one whole, finite number in \a value; false for anything else ("", "1.5x",
+  * "nan", "inf").
+  */
+bool
+parseNumber (const std::string& text, double& value);
+
+/** \brief A CLI11 check that accepts what \a parse accepts and reports the message of what it
+  * throws otherwise; \a description names the accepted form in --help (e.g. "NUMBER|auto").
+  */
+CLI::Validator
+validatorFrom (const std::function<void (const std::string&)>& parse, const std::string& description);
+
 }  // namespace apps
 }  // namespace kinematics
 }  // namespace pcl

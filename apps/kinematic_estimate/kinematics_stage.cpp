@@ -1,5 +1,7 @@
 #include "kinematics_stage.h"
 
+#include <app_main.h>
+
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/io/skeleton_io.h>
@@ -86,17 +88,8 @@ parseMergeThreshold (const std::string& text)
 {
   if (text == "auto")
     return std::nullopt;
-  std::size_t used = 0;
   double value = 0.0;
-  try
-  {
-    value = std::stod (text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != text.size () || !(value > 0.0) || !std::isfinite (value))
+  if (!parseNumber (text, value) || !(value > 0.0))
     throw KinematicsException ("theta_r must be a positive number or 'auto', got '" + text + "'");
   return value;
 }

@@ -269,17 +269,8 @@ parseConstraintWeights (const std::string& text)
 {
   if (text == "auto")
     return {kAutoConstraintWeights.begin (), kAutoConstraintWeights.end ()};
-  std::size_t used = 0;
   double value = 0.0;
-  try
-  {
-    value = std::stod (text, &used);
-  }
-  catch (const std::exception&)
-  {
-    used = 0;
-  }
-  if (used == 0 || used != text.size () || !(value >= 1e-9 && value <= 1e9))
+  if (!apps::parseNumber (text, value) || !(value >= 1e-9 && value <= 1e9))
     throw KinematicsException ("the constraint weight must be a number in [1e-9, 1e9] or 'auto', got '" + text + "'");
   return {value};
 }
@@ -476,19 +467,7 @@ main (int argc, char** argv)
   app.add_option ("--constraint-weight", options.constraint_weight,
                   "ARAP constraint weight lambda, or 'auto': Steps II and III run with 0.03, 0.05 and 0.1 and keep "
                   "the structure whose joints the fixed bone lengths fit best (Step II three times as long)")
-      ->check (CLI::Validator (
-          [] (std::string& text) {
-            try
-            {
-              parseConstraintWeights (text);
-              return std::string ();
-            }
-            catch (const KinematicsException& e)
-            {
-              return std::string (e.what ());
-            }
-          },
-          "NUMBER|auto"))
+      ->check (apps::validatorFrom ([] (const std::string& text) { parseConstraintWeights (text); }, "NUMBER|auto"))
       ->capture_default_str ()
       ->group (step2);
   app.add_option ("--max-bridged-frames", options.max_bridged_frames,
@@ -511,19 +490,7 @@ main (int argc, char** argv)
   app.add_option ("--theta-r", options.cones.theta_r,
                   "Merge threshold theta_r of eq. (12), or 'auto' (the value that maximises the clustered "
                   "sub-surfaces)")
-      ->check (CLI::Validator (
-          [] (std::string& text) {
-            try
-            {
-              apps::parseMergeThreshold (text);
-              return std::string ();
-            }
-            catch (const KinematicsException& e)
-            {
-              return std::string (e.what ());
-            }
-          },
-          "NUMBER|auto"))
+      ->check (apps::validatorFrom ([] (const std::string& text) { apps::parseMergeThreshold (text); }, "NUMBER|auto"))
       ->capture_default_str ()
       ->group (step3);
   app.add_option ("--annulus-width", options.cones.annulus_width,
