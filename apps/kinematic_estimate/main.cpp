@@ -58,6 +58,7 @@ struct Options
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
   int max_bridged_frames = GeodesicAligner ().getMaxBridgedFrames ();
   double guess_weight = GeodesicAligner ().getGuessWeight ();
+  double coordinate_compression = GeodesicAligner ().getCoordinateCompression ();
   // Step III
   apps::KinematicsStageOptions cones;
 };
@@ -188,6 +189,7 @@ alignIntervals (const MeshSequence::ConstPtr& sequence, const std::vector<Interv
   aligner.setRefinementRounds (options.refinement_rounds);
   aligner.setMaxBridgedFrames (options.max_bridged_frames);
   aligner.setGuessWeight (options.guess_weight);
+  aligner.setCoordinateCompression (options.coordinate_compression);
   aligner.setThreads (options.threads);
   aligner.setProgressCallback (bar.callback ());
   std::vector<AlignedInterval> aligned;
@@ -221,7 +223,8 @@ writeAlignment (const MeshSequence& input, const std::vector<AlignedInterval>& a
                                      {"constraint_weight", constraint_weight},
                                      {"refinement_rounds", options.refinement_rounds},
                                      {"max_bridged_frames", options.max_bridged_frames},
-                                     {"guess_weight", options.guess_weight}};
+                                     {"guess_weight", options.guess_weight},
+                                     {"coordinate_compression", options.coordinate_compression}};
   nlohmann::json section;
   section["folder"] = "aligned";
   section["leaf_counts"] = leaf_counts;
@@ -484,6 +487,13 @@ main (int argc, char** argv)
                   "Weight of the distance from the neighbouring frame's position in the match of eq. (5), against "
                   "the squared geodesic-coordinate distance per leaf (0: nearest coordinates only, as the paper)")
       ->check (CLI::Range (0.0, 1e9))
+      ->capture_default_str ()
+      ->group (step2);
+  app.add_option ("--coordinate-compression", options.coordinate_compression,
+                  "Geodesic coordinates x become c log(1 + x/c) in the match, c this fraction of the diagonal, so "
+                  "that near leaves weigh more than far ones (0: off, as the paper; 0.3 helps noisy captures, "
+                  "doc/alignment.md)")
+      ->check (CLI::Range (0.0, 100.0))
       ->capture_default_str ()
       ->group (step2);
   auto* step3 = "Step III (kinematics)";

@@ -1,6 +1,7 @@
 #pragma once
 
-// Runs the GeodesicAligner with its defaults on a whole sequence, as most alignment tests do.
+// Runs a GeodesicAligner (by default with its defaults) on a whole sequence, as most alignment
+// tests do.
 
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
 
@@ -11,13 +12,12 @@ namespace pcl {
 namespace kinematics {
 namespace test {
 
-/** \brief The default aligner's result for \a input taken as one interval; its warnings are
-  * printed so that a failing test shows them.
+/** \brief \a aligner's result for \a input taken as one interval; its warnings are printed so
+  * that a failing test shows them.
   */
 inline std::vector<AlignedInterval>
-alignAsOneInterval (const MeshSequence::ConstPtr& input)
+alignAsOneInterval (const MeshSequence::ConstPtr& input, GeodesicAligner aligner = GeodesicAligner ())
 {
-  GeodesicAligner aligner;
   aligner.setInputSequence (input);
   std::vector<AlignedInterval> aligned;
   aligner.align (aligned);

@@ -234,7 +234,8 @@ TEST (TrackLeaves, MutualNearestWithAgreeingNormals)
   * first \a used of \a generated frames.
   */
 std::vector<double>
-retriangulatedCorrespondenceErrors (const std::string& preset, int seed, int generated, int used)
+retriangulatedCorrespondenceErrors (const std::string& preset, int seed, int generated, int used,
+                                    GeodesicAligner aligner = GeodesicAligner ())
 {
   const synthetic::SyntheticSequence truth = generate (preset, static_cast<std::uint64_t> (seed), true, 0.0, generated);
   std::mt19937 rng (static_cast<unsigned> (seed));
@@ -246,7 +247,7 @@ retriangulatedCorrespondenceErrors (const std::string& preset, int seed, int gen
     input->addFrame (frames.back ().mesh);
   }
   EXPECT_FALSE (input->sharesConnectivity ());
-  const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (input);
+  const std::vector<AlignedInterval> aligned = test::alignAsOneInterval (input, aligner);
   if (aligned.size () != 1u)
   {
     ADD_FAILURE () << aligned.size () << " intervals instead of one";
@@ -292,6 +293,16 @@ TEST_P (RetriangulatedCorrespondence, MeanErrorUnderOnePercentOverAWholeSweep)
 {
   const auto [preset, seed] = GetParam ();
   const std::vector<double> errors = retriangulatedCorrespondenceErrors (preset, seed + 10, 40, 40);
+  EXPECT_LE (mean (errors), 0.01);
+}
+
+/** Compressed coordinates (near leaves weigh more) keep the whole-sweep bar. */
+TEST_P (RetriangulatedCorrespondence, CompressedCoordinatesKeepTheWholeSweepUnderOnePercent)
+{
+  const auto [preset, seed] = GetParam ();
+  GeodesicAligner aligner;
+  aligner.setCoordinateCompression (0.3);
+  const std::vector<double> errors = retriangulatedCorrespondenceErrors (preset, seed + 20, 40, 40, aligner);
   EXPECT_LE (mean (errors), 0.01);
 }
 
@@ -502,6 +513,8 @@ TEST (GeodesicAligner, RejectsBadInput)
   EXPECT_THROW (aligner.setGuessWeight (-1.0), KinematicsException);
   EXPECT_THROW (aligner.setMaxBridgedFrames (-1), KinematicsException);
   EXPECT_THROW (aligner.setGuessWeight (std::nan ("")), KinematicsException);
+  EXPECT_THROW (aligner.setCoordinateCompression (-0.1), KinematicsException);
+  EXPECT_THROW (aligner.setCoordinateCompression (std::nan ("")), KinematicsException);
 }
 
 TEST (SurfaceProjection, ClosestPointsOnASphere)

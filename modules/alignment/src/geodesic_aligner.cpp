@@ -78,6 +78,14 @@ GeodesicAligner::setGuessWeight (double weight)
 }
 
 void
+GeodesicAligner::setCoordinateCompression (double fraction)
+{
+  if (!(fraction >= 0.0) || !std::isfinite (fraction))
+    throw KinematicsException ("GeodesicAligner: the coordinate compression must be non-negative and finite");
+  compression_ = fraction;
+}
+
+void
 GeodesicAligner::setThreads (int threads)
 {
   if (threads < 0)
@@ -110,6 +118,15 @@ geodesicCoordinates (GeodesicDistance& geodesic, const std::vector<int>& leaves,
 }
 
 namespace {
+
+/** x -> c log (1 + x / c) per coordinate: a difference of d at distance x from a leaf counts
+  * about d c / (c + x), so a vertex's near leaves weigh more than its far ones, whose paths
+  * cross more joints and change as they bend. */
+void
+compressCoordinates (GeodesicCoordinates& x, double c)
+{
+  x = (c * (x.array () / c).log1p ()).matrix ();
+}
 
 bool
 sameConnectivity (const TriangleMesh& a, const TriangleMesh& b)
@@ -395,6 +412,9 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
     geodesic.setMethod (GeodesicMethod::FastMarching);
     reference_coordinates = coordinatesOf (geodesic, r, reference_leaf_sum);
   }
+  const double compression = compression_ * reference.boundingBoxDiagonal ();
+  if (compression > 0.0 && geodesic_matching)
+    compressCoordinates (reference_coordinates, compression);
   // Geodesic coordinates locate a vertex only in a piece with two leaves or more; the others
   // follow closest points alone.
   const std::vector<int>& component_of = reference.topology ().componentOf ();
@@ -469,6 +489,8 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         GeodesicCoordinates x = coordinatesOf (geodesic, t, leaf_sum);
         if (leaf_sum > 0.0 && reference_leaf_sum > 0.0)
           x *= reference_leaf_sum / leaf_sum;
+        if (compression > 0.0)
+          compressCoordinates (x, compression);
         Eigen::VectorXi match;
         Eigen::VectorXd distance;
         matchNearGuess (reference_coordinates, x, target.vertices (), guess, guess_weight_, match, distance);

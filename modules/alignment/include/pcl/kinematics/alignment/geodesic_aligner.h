@@ -240,6 +240,20 @@ public:
   double
   getGuessWeight () const { return guess_weight_; }
 
+  /** \brief Compression of the geodesic coordinates in the match, as a fraction of the
+    * reference's bounding-box diagonal (default 0: none, as the paper). With c this fraction
+    * of the diagonal, each coordinate x becomes c log (1 + x / c), so that a vertex's near
+    * leaves weigh more than its far ones: the path to a far leaf crosses more joints, and its
+    * length changes as they bend (beyond the paper; doc/alignment.md has the figures).
+    * \throws KinematicsException when negative or not finite.
+    */
+  void
+  setCoordinateCompression (double fraction);
+
+  /** \brief Compression of the geodesic coordinates (default 0: none). */
+  double
+  getCoordinateCompression () const { return compression_; }
+
   /** \brief Threads (default 0: all hardware threads; 1: none besides the caller). The two
     * chains of frames on either side of the reference run in parallel, and so do the frames'
     * leaf detection (and mu, when it is computed here); results do not depend on it.
@@ -290,6 +304,7 @@ private:
   int refinement_iterations_ = 1;
   double rejection_factor_ = 3.0;
   double guess_weight_ = 1.0;
+  double compression_ = 0.0;
   int threads_ = 0;
   ProgressCallback progress_;
   std::vector<int> leaf_counts_;
