@@ -264,6 +264,20 @@ writeAlignment (const MeshSequence& input, const std::vector<AlignedInterval>& a
   * trunk's surface slide round the body; which wins depends on the body (doc/kinematics.md). */
 constexpr std::array<double, 3> kAutoConstraintWeights = {0.03, 0.05, 0.1};
 
+/** "0.03, 0.05 and 0.1": kAutoConstraintWeights in words, for --help. */
+std::string
+describeAutoConstraintWeights ()
+{
+  std::string text;
+  for (std::size_t i = 0; i < kAutoConstraintWeights.size (); ++i)
+  {
+    char number[32];
+    std::snprintf (number, sizeof (number), "%g", kAutoConstraintWeights[i]);
+    text += (i == 0 ? "" : i + 1 == kAutoConstraintWeights.size () ? " and " : ", ") + std::string (number);
+  }
+  return text;
+}
+
 /** The constraint weights that --constraint-weight \a text asks for: all of
   * kAutoConstraintWeights for "auto", otherwise the one number.
   * \throws KinematicsException for anything else. */
@@ -468,8 +482,10 @@ main (int argc, char** argv)
       ->capture_default_str ()
       ->group (step2);
   app.add_option ("--constraint-weight", options.constraint_weight,
-                  "ARAP constraint weight lambda, or 'auto': Steps II and III run with 0.03, 0.05 and 0.1 and keep "
-                  "the structure whose joints the fixed bone lengths fit best (Step II three times as long)")
+                  "ARAP constraint weight lambda, or 'auto': Steps II and III run with " +
+                      describeAutoConstraintWeights () +
+                      " and keep the structure whose joints the fixed bone lengths fit best (Step II once per "
+                      "weight)")
       ->check (apps::validatorFrom ([] (const std::string& text) { parseConstraintWeights (text); }, "NUMBER|auto"))
       ->capture_default_str ()
       ->group (step2);
