@@ -225,6 +225,42 @@ TEST (TrackLeaves, MutualNearestWithAgreeingNormals)
   EXPECT_THROW (trackLeaves (four, {{top}, {top}, {top}, {top}}, {}, -1), KinematicsException);
 }
 
+TEST (TrackLeaves, AFastTipKeepsItsOwnCandidateAfterTheOthersArePaired)
+{
+  // Tip a (the top pole) jumps 60 degrees in one frame, farther than the 20 degrees to tip b,
+  // which stays. a's nearest candidate is then b's, which the paper's round gives to b; the
+  // next round pairs a with the candidate that is left (a hand leaving the head it touched).
+  const TriangleMesh sphere = synthetic::makeIcosphere (1.0, 3);
+  const auto vertexAt = [&] (double degrees, double side) {
+    int best = -1;
+    for (int v = 0; v < sphere.vertexCount (); ++v)
+      if (sphere.vertex (v).x () * side > 0.0 &&
+          (best < 0 || std::abs (sphere.vertex (v).z () - std::cos (degrees * M_PI / 180.0)) <
+                           std::abs (sphere.vertex (best).z () - std::cos (degrees * M_PI / 180.0))))
+        best = v;
+    return best;
+  };
+  int a = 0;
+  for (int v = 0; v < sphere.vertexCount (); ++v)
+    if (sphere.vertex (v).z () > sphere.vertex (a).z ())
+      a = v;
+  const int b = vertexAt (20.0, 1.0);
+  const int c = vertexAt (60.0, -1.0);
+  ASSERT_LT ((sphere.vertex (a) - sphere.vertex (b)).norm (), (sphere.vertex (a) - sphere.vertex (c)).norm ());
+  const std::vector<const TriangleMesh*> frames = {&sphere, &sphere};
+  const std::vector<LeafTrack> tracks = trackLeaves (frames, {{a, b}, {c, b}});
+  ASSERT_EQ (tracks.size (), 2u);
+  EXPECT_EQ (tracks[0].lost_at, -1);
+  EXPECT_EQ (tracks[0].vertices, (std::vector<int>{a, c}));
+  EXPECT_EQ (tracks[1].vertices, (std::vector<int>{b, b}));
+
+  // The later rounds still refuse a candidate whose normal points the other way.
+  const int behind = vertexAt (120.0, -1.0);
+  const std::vector<LeafTrack> refused = trackLeaves (frames, {{a, b}, {behind, b}});
+  EXPECT_EQ (refused[0].lost_at, 1);
+  EXPECT_EQ (refused[1].lost_at, -1);
+}
+
 // --- the aligner ---------------------------------------------------------------------------
 
 /** Issue 4, first bar: a fixed-connectivity sequence (so the true correspondence is known)

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace pcl {
 namespace kinematics {
@@ -174,6 +175,67 @@ LeafDetector::detect (const TriangleMesh& mesh, const Eigen::VectorXd& mu, std::
   }
 }
 
+namespace {
+
+/** Index of the point of \a points nearest to \a p among those not \a excluded, -1 if none. */
+int
+nearestFree (const Eigen::Vector3d& p, const std::vector<Eigen::Vector3d>& points, const std::vector<bool>& excluded)
+{
+  int best = -1;
+  double best_distance = std::numeric_limits<double>::infinity ();
+  for (std::size_t k = 0; k < points.size (); ++k)
+  {
+    const double d = (points[k] - p).squaredNorm ();
+    if (!excluded[k] && d < best_distance)
+    {
+      best_distance = d;
+      best = static_cast<int> (k);
+    }
+  }
+  return best;
+}
+
+/** Eq. (3), repeated: pairs each tip with the candidate that is its nearest while it is the
+  * candidate's nearest tip, with normals that agree; then pairs what is left the same way,
+  * until a round finds no pair. The first round is the paper's. The later ones keep a tip that
+  * moves farther in one frame than the distance to another tip's next position (a hand
+  * leaving the head): its nearest candidate is that other tip's, which the first round gives
+  * to the other tip, and its own is left over. Returns the candidate of each tip, or -1.
+  */
+std::vector<int>
+matchTipsMutually (const std::vector<Eigen::Vector3d>& tips, const std::vector<Eigen::Vector3d>& tip_normals,
+                   const std::vector<Eigen::Vector3d>& candidates,
+                   const std::vector<Eigen::Vector3d>& candidate_normals)
+{
+  std::vector<int> match (tips.size (), -1);
+  std::vector<bool> tip_done (tips.size (), false);
+  std::vector<bool> taken (candidates.size (), false);
+  for (bool paired = true; paired;)
+  {
+    // One round's pairs are found before any is taken, so that the round is symmetric.
+    std::vector<std::pair<int, int>> pairs;
+    for (std::size_t a = 0; a < tips.size (); ++a)
+    {
+      if (tip_done[a])
+        continue;
+      const int m = nearestFree (tips[a], candidates, taken);
+      if (m >= 0 && nearestFree (candidates[m], tips, tip_done) == static_cast<int> (a) &&
+          tip_normals[a].dot (candidate_normals[m]) > 0.0)
+        pairs.emplace_back (static_cast<int> (a), m);
+    }
+    for (const auto& [a, m] : pairs)
+    {
+      match[a] = m;
+      tip_done[a] = true;
+      taken[m] = true;
+    }
+    paired = !pairs.empty ();
+  }
+  return match;
+}
+
+}  // namespace
+
 // Eq. (3): mutual nearest leaves of consecutive frames with agreeing normals.
 std::vector<LeafTrack>
 trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<std::vector<int>>& leaves,
@@ -214,22 +276,6 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
     track_normals.push_back (normalOf (0, k));
   }
 
-  // epsilon (p, L): index of the member of L nearest to p (Euclidean), -1 for an empty L.
-  const auto nearest = [] (const Eigen::Vector3d& p, const TriangleMesh& mesh, const std::vector<int>& set) {
-    int best = -1;
-    double best_distance = std::numeric_limits<double>::infinity ();
-    for (std::size_t k = 0; k < set.size (); ++k)
-    {
-      const double d = (mesh.vertex (set[k]) - p).squaredNorm ();
-      if (d < best_distance)
-      {
-        best_distance = d;
-        best = static_cast<int> (k);
-      }
-    }
-    return best;
-  };
-
   std::vector<int> bridge_length (tracks.size (), 0);  // frames bridged in a row, per track
   // Per track, its tip's motion over the last frame both ends of which were matched.
   std::vector<Eigen::Vector3d> velocity (tracks.size (), Eigen::Vector3d::Zero ());
@@ -237,24 +283,31 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
   {
     const TriangleMesh& now = *frames[t];
     const TriangleMesh& next = *frames[t + 1];
-    // L(t): the leaves still tracked at t.
+    // L(t): the leaves still tracked at t, and L(t+1): the candidates of the next frame.
     std::vector<int> alive;
-    std::vector<int> current;
+    std::vector<Eigen::Vector3d> tips;
+    std::vector<Eigen::Vector3d> tip_normals;
     for (std::size_t k = 0; k < tracks.size (); ++k)
       if (tracks[k].lost_at < 0)
       {
         alive.push_back (static_cast<int> (k));
-        current.push_back (tracks[k].vertices.back ());
+        tips.push_back (now.vertex (tracks[k].vertices.back ()));
+        tip_normals.push_back (track_normals[k]);
       }
+    std::vector<Eigen::Vector3d> candidates;
+    std::vector<Eigen::Vector3d> candidate_normals;
+    for (std::size_t k = 0; k < leaves[t + 1].size (); ++k)
+    {
+      candidates.push_back (next.vertex (leaves[t + 1][k]));
+      candidate_normals.push_back (normalOf (t + 1, k));
+    }
+    const std::vector<int> matches = matchTipsMutually (tips, tip_normals, candidates, candidate_normals);
     for (std::size_t a = 0; a < alive.size (); ++a)
     {
       LeafTrack& track = tracks[alive[a]];
-      const int n = current[a];
-      const int m = nearest (now.vertex (n), next, leaves[t + 1]);
-      const bool mutual = m >= 0 && nearest (next.vertex (leaves[t + 1][m]), now, current) == static_cast<int> (a);
-      const bool normals_agree =
-          mutual && track_normals[alive[a]].dot (normalOf (t + 1, static_cast<std::size_t> (m))) > 0.0;
-      if (normals_agree)
+      const int n = track.vertices.back ();
+      const int m = matches[a];
+      if (m >= 0)
       {
         track.vertices.push_back (leaves[t + 1][m]);
         track_normals[alive[a]] = normalOf (t + 1, static_cast<std::size_t> (m));

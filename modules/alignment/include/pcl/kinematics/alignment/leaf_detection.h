@@ -121,12 +121,19 @@ struct LeafTrack
   * neighbours in Euclidean space between L(t) and L(t+1), with agreeing normals
   * (n(t) . n(t+1) > 0), propagated from the first frame.
   *
-  * Beyond the paper, a track that finds no such match is bridged for up to \a max_bridged
-  * frames in a row: its vertex in the next frame is the one nearest to where its vertex in
-  * this frame moves with the tip's last matched velocity (the frame rate is high, so a tip
-  * moves little and smoothly), and the next frame's candidates are tried again from there. A tip's maximum of mu often jumps for a few frames to the other end
-  * of its extremity (heel to toe, the top of the head to its back), where the normal of eq. (3)
-  * points the other way; the paper then drops the leaf, and the whole limb, for the interval.
+  * Beyond the paper, in two ways:
+  * - The mutual matching is repeated on the tracks and candidates that it left unpaired, until
+  *   a round pairs none. A tip that moves farther in one frame than to another tip (a hand
+  *   leaving the head it touched) has that other tip's candidate as its nearest; the first
+  *   round, the paper's, gives that candidate to the other tip and leaves this one unmatched,
+  *   although its own candidate is still free.
+  * - A track that finds no match is bridged for up to \a max_bridged frames in a row: its
+  *   vertex in the next frame is the one nearest to where its vertex in this frame moves with
+  *   the tip's last matched velocity (the frame rate is high, so a tip moves little and
+  *   smoothly), and the next frame's candidates are tried again from there. A tip's maximum of
+  *   mu often jumps for a few frames to the other end of its extremity (heel to toe, the top
+  *   of the head to its back), where the normal of eq. (3) points the other way; the paper
+  *   then drops the leaf, and the whole limb, for the interval.
   * \param[in] frames the meshes of consecutive frames
   * \param[in] leaves leaves[t]: the leaf vertices of frames[t] (their candidates)
   * \param[in] normals normals[t][k]: the normal n of leaves[t][k]; empty: the vertex normals
