@@ -104,6 +104,7 @@ configureCones (const KinematicsStageOptions& options)
   estimator.setCompareWithReference (options.compare_with_reference);
   estimator.setNoiseFloor (options.noise_floor);
   estimator.setSymmetricSeedTest (options.symmetric_seed);
+  estimator.setMinimumAnnulusRatio (options.minimum_annulus_ratio);
   const std::optional<double> theta_r = parseMergeThreshold (options.theta_r);
   if (theta_r)
     estimator.setMergeThreshold (*theta_r);
@@ -122,7 +123,8 @@ reportCones (const KinematicConeResult& result, const KinematicsStageOptions& op
   json["parameters"]["cones"] = {{"theta_r", options.theta_r}, {"annulus_width", options.annulus_width},
                                  {"frame_step", options.frame_step},
                                  {"compare_with_reference", options.compare_with_reference}, {"noise_floor", options.noise_floor},
-                                 {"symmetric_seed", options.symmetric_seed}};
+                                 {"symmetric_seed", options.symmetric_seed},
+                                 {"minimum_annulus_ratio", options.minimum_annulus_ratio}};
   nlohmann::json intervals = nlohmann::json::array ();
   for (const IntervalCones& interval : result.intervals)
     intervals.push_back ({{"interval", {interval.interval.begin, interval.interval.end}},

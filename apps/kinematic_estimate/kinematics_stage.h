@@ -32,6 +32,9 @@ struct KinematicsStageOptions
   double noise_floor = recommendedConeSettings ().getNoiseFloor ();
   /** \brief Whether a lone seed annulus is also tested backwards. */
   bool symmetric_seed = recommendedConeSettings ().getSymmetricSeedTest ();
+  /** \brief A matched cone with fewer than this fraction of its partner's annuli is rejected
+    * and its partner mapped in its place (0: off). */
+  double minimum_annulus_ratio = recommendedConeSettings ().getMinimumAnnulusRatio ();
   /** \brief Joints that bend less than this over an interval are dropped, degrees. */
   double minimum_bend = KinematicEstimator::kDefaultMinimumBend;
   /** \brief Limb joints whose bone angle varies less than this over the sequence are removed,

@@ -543,6 +543,12 @@ main (int argc, char** argv)
                   "Also test the annulus after a lone non-rigid annulus backwards (beyond the paper)")
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--min-annulus-ratio", options.cones.minimum_annulus_ratio,
+                  "A cone matched across intervals with fewer than this fraction of its partner's annuli was cut "
+                  "short by a contact: it is rejected and its partner mapped in its place (0: off, as the paper)")
+      ->check (CLI::Range (0.0, 1.0))
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--min-bend", options.cones.minimum_bend,
                   "Joints whose neighbouring rigid areas turn against each other by less than this over an "
                   "interval are dropped there, degrees (0: keep every joint)")

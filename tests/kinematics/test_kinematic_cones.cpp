@@ -543,6 +543,67 @@ TEST (KinematicConeEstimator, AnErroneousConeIsRejectedAndReplacedByTheMappedOne
   EXPECT_EQ (later.cones.size (), first.cones.size ());
 }
 
+TEST (KinematicConeEstimator, AConeCutShortIsRejectedAndReplacedByTheMappedOne)
+{
+  const Scenario s = makeScenario ("human", 206, 0.0);
+  const Skeleton& gt = s.sequence.ground_truth;
+  const int boundary = kFrames / 2;  // the second interval's first frame
+  // The extremity whose tip moves least across the boundary, so that eq. (7) pairs its leaves.
+  int leaf = 0;
+  const auto motion = [&] (int l) {
+    return (*gt.positions[boundary][s.tip_joints[l]] - *gt.positions[boundary - 1][s.tip_joints[l]]).norm ();
+  };
+  for (int l = 1; l < static_cast<int> (s.tip_joints.size ()); ++l)
+    if (motion (l) < motion (leaf))
+      leaf = l;
+  // In the second interval that leaf sits half way between the tip and the joint above it: its
+  // rings split at once (half go to the tip, half up the limb), as a hand's rings close through
+  // the head it touches.
+  const int tip = s.tip_joints[leaf];
+  const Eigen::Vector3d half_way = 0.5 * (*gt.positions[boundary][tip] + *gt.positions[boundary][gt.joints[tip].parent]);
+  std::vector<Leaf> second = s.interval->leaves;
+  second[leaf].reference_vertex = nearestVertex (s.interval->frames[boundary], half_way);
+  const auto conesWith = [&] (double ratio) {
+    KinematicConeEstimator estimator;
+    configure (estimator);
+    estimator.setMinimumAnnulusRatio (ratio);
+    estimator.setInputIntervals (twoIntervals (s, second));
+    KinematicConeResult result;
+    estimator.estimate (result);
+    return result;
+  };
+  // As the paper: matched, so the stub stays.
+  const KinematicConeResult paper = conesWith (0.0);
+  const int track = paper.intervals[0].cones[leaf].track;
+  const KinematicCone* stub = coneOfTrack (paper.intervals[1], track);
+  ASSERT_NE (stub, nullptr);
+  EXPECT_FALSE (stub->mapped) << "eq. (7) pairs the leaves";
+  const double ratio = KinematicConeEstimator ().getMinimumAnnulusRatio ();
+  ASSERT_LT (stub->cone.annulusCount (), ratio * paper.intervals[0].cones[leaf].cone.annulusCount ());
+
+  // By default the stub is rejected and the whole cone mapped in its place.
+  const KinematicConeResult result = conesWith (ratio);
+  const IntervalCones& first = result.intervals[0];
+  const IntervalCones& later = result.intervals[1];
+  // The stub is rejected on top of what eq. (7) rejects (a tip that moves fast across the
+  // boundary).
+  EXPECT_EQ (first.rejected_leaves, paper.intervals[0].rejected_leaves);
+  std::vector<int> expected = paper.intervals[1].rejected_leaves;
+  expected.push_back (leaf);
+  std::sort (expected.begin (), expected.end ());
+  std::vector<int> rejected = later.rejected_leaves;
+  std::sort (rejected.begin (), rejected.end ());
+  EXPECT_EQ (rejected, expected);
+  const KinematicCone* mapped = coneOfTrack (later, track);
+  ASSERT_NE (mapped, nullptr);
+  EXPECT_TRUE (mapped->mapped);
+  EXPECT_GE (mapped->cone.annulusCount (), first.cones[leaf].cone.annulusCount () - 1);
+  EXPECT_EQ (later.cones.size (), first.cones.size ());
+
+  EXPECT_THROW (conesWith (-0.1), KinematicsException);
+  EXPECT_THROW (conesWith (1.5), KinematicsException);
+}
+
 TEST (AnnulusClustering, SharedFlagsAreTheVoteOfAtLeastHalfTheConesThatHaveTheAnnulus)
 {
   // One or two cones: the union.

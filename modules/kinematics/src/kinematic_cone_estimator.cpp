@@ -206,6 +206,8 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
     throw KinematicsException ("kinematic cones: the frame step must be at least 1");
   if (!(leaf_match_distance_ > 0.0))
     throw KinematicsException ("kinematic cones: the leaf match distance must be positive");
+  if (!(minimum_annulus_ratio_ >= 0.0 && minimum_annulus_ratio_ <= 1.0))
+    throw KinematicsException ("kinematic cones: the minimum annulus ratio must be in [0, 1]");
   if (!(merge_threshold_ > 0.0))
     throw KinematicsException ("kinematic cones: the merge threshold must be positive");
 
@@ -314,8 +316,13 @@ KinematicConeEstimator::estimate (KinematicConeResult& result) const
                        reject_a ? work[i].track[a] : work[i + 1].track[b]);
           continue;
         }
-        // Matched: the later cone joins the earlier one's track.
+        // Matched: the later cone joins the earlier one's track. One that a contact cut short
+        // is rejected, so that mapMissing carries the whole cone in its place.
         renameTrack (work[i + 1].track[b], work[i].track[a]);
+        const int annuli_a = work[i].cones[a].annulusCount ();
+        const int annuli_b = work[i + 1].cones[b].annulusCount ();
+        if (std::min (annuli_a, annuli_b) < minimum_annulus_ratio_ * std::max (annuli_a, annuli_b))
+          (annuli_a < annuli_b ? work[i].rejected[a] : work[i + 1].rejected[b]) = true;
       }
       mapMissing (i, i + 1, true);
     }

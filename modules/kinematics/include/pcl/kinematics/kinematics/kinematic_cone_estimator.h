@@ -26,7 +26,7 @@ namespace kinematics {
   *
   * With several intervals (setIntegrateIntervals, default on), cones are matched between
   * contiguous intervals by their leaves at the boundary frames (6.1.1.2), erroneous cones are
-  * rejected (eq. 7, 6.1.1.3), cones missing from an interval are mapped into it (eq. 8,
+  * rejected (eq. 7, 6.1.1.3, and cones a contact cut short: setMinimumAnnulusRatio), cones missing from an interval are mapped into it (eq. 8,
   * 6.1.1.4) and the non-rigid annulus labels are shared by all matched cones (6.1.3), by the
   * vote of sharedNonRigidFlags ().
   */
@@ -204,6 +204,23 @@ public:
   double
   getLeafMatchDistance () const { return leaf_match_distance_; }
 
+  /** \brief Beyond the paper: a cone matched across intervals (eq. 7 satisfied) that has fewer
+    * than this fraction of its partner's annuli is rejected as cut short, and its partner is
+    * mapped into its interval by eq. (8) instead (default 2/3; 0: off, as the paper).
+    *
+    * Why: a hand that touches the head keeps its leaf, so its cone is matched, but the ring
+    * through the contact closes after a few annuli and the cone holds no joint of the arm
+    * (3 annuli against 19 on the generated contact sequences); the paper's own rule of
+    * section 6.1.1.3, that a cone with fewer annuli is the erroneous one, then applies. The
+    * same limb's cones in intervals without a contact differ by at most 20% there.
+    */
+  void
+  setMinimumAnnulusRatio (double ratio) { minimum_annulus_ratio_ = ratio; }
+
+  /** \brief The fraction of its partner's annuli below which a matched cone is rejected. */
+  double
+  getMinimumAnnulusRatio () const { return minimum_annulus_ratio_; }
+
   /** \brief Receives progress reports (stage "cones", intervals done). */
   void
   setProgressCallback (ProgressCallback callback) { progress_ = std::move (callback); }
@@ -233,6 +250,7 @@ private:
   bool compare_with_reference_ = false;
   bool integrate_ = true;
   double leaf_match_distance_ = 0.1;
+  double minimum_annulus_ratio_ = 2.0 / 3.0;
   ProgressCallback progress_;
 };
 
