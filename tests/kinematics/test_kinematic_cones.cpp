@@ -547,26 +547,21 @@ TEST (KinematicConeEstimator, AConeCutShortIsRejectedAndReplacedByTheMappedOne)
 {
   const Scenario s = makeScenario ("human", 206, 0.0);
   const Skeleton& gt = s.sequence.ground_truth;
-  const int boundary = kFrames / 2;  // the second interval's first frame
-  // The extremity whose tip moves least across the boundary, so that eq. (7) pairs its leaves.
-  int leaf = 0;
-  const auto motion = [&] (int l) {
-    return (*gt.positions[boundary][s.tip_joints[l]] - *gt.positions[boundary - 1][s.tip_joints[l]]).norm ();
-  };
-  for (int l = 1; l < static_cast<int> (s.tip_joints.size ()); ++l)
-    if (motion (l) < motion (leaf))
-      leaf = l;
-  // In the second interval that leaf sits half way between the tip and the joint above it: its
-  // rings split at once (half go to the tip, half up the limb), as a hand's rings close through
-  // the head it touches.
+  // In the second interval leaf 1 sits on the middle of its limb (two joints up from the tip):
+  // its rings split at once, half going to the tip and half up the limb, as a hand's rings
+  // close through the head it touches. Eq. (7)'s theta is set to the whole diagonal, so that
+  // the two leaves are paired, as a hand on the head stays where it was.
+  const int leaf = 1;
   const int tip = s.tip_joints[leaf];
-  const Eigen::Vector3d half_way = 0.5 * (*gt.positions[boundary][tip] + *gt.positions[boundary][gt.joints[tip].parent]);
+  const int mid = gt.joints[gt.joints[tip].parent].parent;
+  const int reference = kFrames / 2 + kFrames / 4;
   std::vector<Leaf> second = s.interval->leaves;
-  second[leaf].reference_vertex = nearestVertex (s.interval->frames[boundary], half_way);
+  second[leaf].reference_vertex = nearestVertex (s.interval->frames[reference], *gt.positions[reference][mid]);
   const auto conesWith = [&] (double ratio) {
     KinematicConeEstimator estimator;
     configure (estimator);
     estimator.setMinimumAnnulusRatio (ratio);
+    estimator.setLeafMatchDistance (1.0);
     estimator.setInputIntervals (twoIntervals (s, second));
     KinematicConeResult result;
     estimator.estimate (result);
@@ -585,15 +580,9 @@ TEST (KinematicConeEstimator, AConeCutShortIsRejectedAndReplacedByTheMappedOne)
   const KinematicConeResult result = conesWith (ratio);
   const IntervalCones& first = result.intervals[0];
   const IntervalCones& later = result.intervals[1];
-  // The stub is rejected on top of what eq. (7) rejects (a tip that moves fast across the
-  // boundary).
-  EXPECT_EQ (first.rejected_leaves, paper.intervals[0].rejected_leaves);
-  std::vector<int> expected = paper.intervals[1].rejected_leaves;
-  expected.push_back (leaf);
-  std::sort (expected.begin (), expected.end ());
-  std::vector<int> rejected = later.rejected_leaves;
-  std::sort (rejected.begin (), rejected.end ());
-  EXPECT_EQ (rejected, expected);
+  EXPECT_TRUE (paper.intervals[1].rejected_leaves.empty ());
+  EXPECT_TRUE (first.rejected_leaves.empty ());
+  EXPECT_EQ (later.rejected_leaves, std::vector<int> ({leaf}));
   const KinematicCone* mapped = coneOfTrack (later, track);
   ASSERT_NE (mapped, nullptr);
   EXPECT_TRUE (mapped->mapped);

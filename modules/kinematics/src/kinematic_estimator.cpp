@@ -227,15 +227,11 @@ contractJoints (PartialStructure& partial, const std::vector<bool>& drop)
 
 /** Removes the joints of \a partial marked \a stiff (stiffJoints): such a non-rigid area is
   * noise in the merge-error (a rigid segment does not bend), so its areas become rigid and its
-  * bones are contracted. When every joint is stiff the motion is too small to tell (a short
-  * capture), and all are kept (PartialStructure::all_stiff). */
+  * bones are contracted. */
 void
 removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
                    std::vector<SurfaceArea>& areas, const std::vector<bool>& stiff)
 {
-  partial.all_stiff = !stiff.empty () && std::all_of (stiff.begin (), stiff.end (), [] (bool b) { return b; });
-  if (partial.all_stiff)
-    return;
   const std::vector<int> renumbered = contractJoints (partial, stiff);
   std::vector<std::vector<int>> kept_vertices;
   for (std::size_t j = 0; j < stiff.size (); ++j)
@@ -399,17 +395,24 @@ stiffJoints (const std::vector<MeasuredJoints>& measured, std::size_t i, double 
 
 /** The rest of section 6.3.1 on one interval: the stiff joints removed, the still ones placed
   * at their centroids (stiffJoints), and a tip per cone whose leaf bone goes to the joint
-  * geodesically nearest to the leaf (section 6.3.2's last step). */
+  * geodesically nearest to the leaf (section 6.3.2's last step). When every joint bends less
+  * than \a min_bend the motion is too small to tell (a short capture), and all are kept as
+  * measured (PartialStructure::all_stiff). */
 PartialStructure
 partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation, const IntervalCones& cones,
                   MeasuredJoints measured, const std::vector<bool>& stiff, double min_bend)
 {
   PartialStructure& partial = measured.partial;
   std::vector<std::vector<int>>& joint_vertices = measured.joint_vertices;
-  for (std::size_t j = 0; j < partial.joints.size (); ++j)
-    if (!stiff[j] && partial.joints[j].bend < min_bend)
-      partial.joints[j].positions = centroidTrack (interval, joint_vertices[j]);
-  removeStiffJoints (partial, joint_vertices, segmentation.areas, stiff);
+  partial.all_stiff = !partial.joints.empty () && std::all_of (partial.joints.begin (), partial.joints.end (),
+                                                               [&] (const LocalJoint& j) { return j.bend < min_bend; });
+  if (!partial.all_stiff)
+  {
+    for (std::size_t j = 0; j < partial.joints.size (); ++j)
+      if (!stiff[j] && partial.joints[j].bend < min_bend)
+        partial.joints[j].positions = centroidTrack (interval, joint_vertices[j]);
+    removeStiffJoints (partial, joint_vertices, segmentation.areas, stiff);
+  }
 
   // Tips and their leaf bones.
   if (partial.joints.empty ())

@@ -206,13 +206,14 @@ public:
 
   /** \brief Beyond the paper: a cone matched across intervals (eq. 7 satisfied) that has fewer
     * than this fraction of its partner's annuli is rejected as cut short, and its partner is
-    * mapped into its interval by eq. (8) instead (default 2/3; 0: off, as the paper).
+    * mapped into its interval by eq. (8) instead (default 0.5; 0: off, as the paper).
     *
     * Why: a hand that touches the head keeps its leaf, so its cone is matched, but the ring
     * through the contact closes after a few annuli and the cone holds no joint of the arm
-    * (3 annuli against 19 on the generated contact sequences); the paper's own rule of
-    * section 6.1.1.3, that a cone with fewer annuli is the erroneous one, then applies. The
-    * same limb's cones in intervals without a contact differ by at most 20% there.
+    * (3 to 5 annuli against 19 to 21 on the generated contact sequences); the paper's own rule
+    * of section 6.1.1.3, that a cone with fewer annuli is the erroneous one, then applies.
+    * Without a contact, the same limb's cones differ by at most 20% on those sequences, but by
+    * 38% on the real capture tvmc/thomas (10 annuli against 16), hence one half.
     */
   void
   setMinimumAnnulusRatio (double ratio) { minimum_annulus_ratio_ = ratio; }
@@ -250,7 +251,7 @@ private:
   bool compare_with_reference_ = false;
   bool integrate_ = true;
   double leaf_match_distance_ = 0.1;
-  double minimum_annulus_ratio_ = 2.0 / 3.0;
+  double minimum_annulus_ratio_ = 0.5;
   ProgressCallback progress_;
 };
 
