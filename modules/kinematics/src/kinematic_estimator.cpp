@@ -225,13 +225,21 @@ contractJoints (PartialStructure& partial, const std::vector<bool>& drop)
   return renumbered;
 }
 
-/** Removes the joints of \a partial marked \a stiff (stiffJoints): such a non-rigid area is
-  * noise in the merge-error (a rigid segment does not bend), so its areas become rigid and its
-  * bones are contracted. */
+/** Removes the joints of \a partial whose neighbouring rigid areas turn against each other by
+  * less than \a min_bend over the interval: such a non-rigid area is noise in the merge-error
+  * (a rigid segment does not bend), so its areas become rigid and its bones are contracted.
+  * When every joint is that stiff the motion is too small to tell (a short capture), and all
+  * are kept (PartialStructure::all_stiff). */
 void
 removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
-                   std::vector<SurfaceArea>& areas, const std::vector<bool>& stiff)
+                   std::vector<SurfaceArea>& areas, double min_bend)
 {
+  std::vector<bool> stiff;
+  for (const LocalJoint& joint : partial.joints)
+    stiff.push_back (joint.bend < min_bend);
+  partial.all_stiff = !stiff.empty () && std::all_of (stiff.begin (), stiff.end (), [] (bool b) { return b; });
+  if (partial.all_stiff)
+    return;
   const std::vector<int> renumbered = contractJoints (partial, stiff);
   std::vector<std::vector<int>> kept_vertices;
   for (std::size_t j = 0; j < stiff.size (); ++j)
@@ -247,20 +255,13 @@ removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joi
     }
 }
 
-/** One interval's joints as measured (measureJoints), before the stiff ones are removed. */
-struct MeasuredJoints
-{
-  PartialStructure partial;
-  /** joint_vertices[j]: the reference vertices of joint j's non-rigid areas, ascending. */
-  std::vector<std::vector<int>> joint_vertices;
-};
-
 /** Section 6.3.1 on one interval: a joint per non-rigid area (areas of overlapping cones that
-  * mostly coincide are one joint), and a candidate bone between joints whose areas touch each
-  * other or one rigid part (rigid areas that touch are one part). Tips come later
-  * (partialStructure), once the stiff joints are gone. */
-MeasuredJoints
-measureJoints (const AlignedInterval& interval, IntervalSegmentation& segmentation, const IntervalCones& cones)
+  * mostly coincide are one joint), a candidate bone between joints whose areas touch each other
+  * or one rigid part (rigid areas that touch are one part), and a tip per cone whose leaf bone
+  * goes to the joint geodesically nearest to the leaf (section 6.3.2's last step). */
+PartialStructure
+partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation,
+                  const IntervalCones& cones, double min_bend)
 {
   const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
@@ -362,62 +363,12 @@ measureJoints (const AlignedInterval& interval, IntervalSegmentation& segmentati
   }
 
   placeOnCones (cones, areas, interval.referenceMesh ().vertexCount (), partial);
-  return {std::move (partial), std::move (joint_vertices)};
-}
 
-/** Which joints of interval \a i bend less than \a min_bend there. Beyond the paper, a joint
-  * that bends at the same place of its extremity (the same cone track, along_cone within
-  * \a radius) in \a min_seen other intervals is not stiff, only still: a hand held on the head
-  * leaves the elbow straight through the contact interval. It keeps its area and is placed at
-  * the area's centroid, since a pivot between parts that do not turn is undetermined; dropping
-  * it would leave its positions to be guessed from the frames around the interval. A cut
-  * inside a segment that the noise bends in one interval only stays stiff, and is dropped by
-  * dropJointsSeenInFewIntervals as before. */
-std::vector<bool>
-stiffJoints (const std::vector<MeasuredJoints>& measured, std::size_t i, double min_bend, double radius,
-             int min_seen)
-{
-  const auto intervalsBending = [&] (const LocalJoint& joint) {
-    int count = 0;
-    for (std::size_t k = 0; k < measured.size (); ++k)
-      count += k != i && std::any_of (measured[k].partial.joints.begin (), measured[k].partial.joints.end (),
-                                      [&] (const LocalJoint& other) {
-                                        return other.track == joint.track && other.bend >= min_bend
-                                               && std::abs (other.along_cone - joint.along_cone) <= radius;
-                                      });
-    return count;
-  };
-  std::vector<bool> stiff;
-  for (const LocalJoint& joint : measured[i].partial.joints)
-    stiff.push_back (joint.bend < min_bend && (joint.track < 0 || intervalsBending (joint) < min_seen));
-  return stiff;
-}
-
-/** The rest of section 6.3.1 on one interval: the stiff joints removed, the still ones placed
-  * at their centroids (stiffJoints), and a tip per cone whose leaf bone goes to the joint
-  * geodesically nearest to the leaf (section 6.3.2's last step). When every joint bends less
-  * than \a min_bend the motion is too small to tell (a short capture), and all are kept as
-  * measured (PartialStructure::all_stiff). */
-PartialStructure
-partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation, const IntervalCones& cones,
-                  MeasuredJoints measured, const std::vector<bool>& stiff, double min_bend)
-{
-  PartialStructure& partial = measured.partial;
-  std::vector<std::vector<int>>& joint_vertices = measured.joint_vertices;
-  partial.all_stiff = !partial.joints.empty () && std::all_of (partial.joints.begin (), partial.joints.end (),
-                                                               [&] (const LocalJoint& j) { return j.bend < min_bend; });
-  if (!partial.all_stiff)
-  {
-    for (std::size_t j = 0; j < partial.joints.size (); ++j)
-      if (!stiff[j] && partial.joints[j].bend < min_bend)
-        partial.joints[j].positions = centroidTrack (interval, joint_vertices[j]);
-    removeStiffJoints (partial, joint_vertices, segmentation.areas, stiff);
-  }
+  removeStiffJoints (partial, joint_vertices, areas, min_bend);
 
   // Tips and their leaf bones.
   if (partial.joints.empty ())
     return partial;
-  const TriangleMesh& reference = interval.referenceMesh ();
   GeodesicDistance geodesic (reference, GeodesicMethod::FastMarching);
   Eigen::VectorXd distances;
   for (const KinematicCone& cone : cones.cones)
@@ -753,27 +704,15 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   split_settings.min_bend = min_bend;
   const int frame_count = intervals_.back ()->interval.end + 1;
   const double radius = joint_match_distance_ * intervals_.front ()->referenceMesh ().boundingBoxDiagonal ();
-  std::vector<MeasuredJoints> measured_joints;
+  std::vector<GlobalJoint> global;
+  std::vector<PartialStructure> partials;
   for (std::size_t i = 0; i < intervals_.size (); ++i)
   {
     const AlignedInterval& interval = *intervals_[i];
     structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
     if (split_two_part_areas_)
       splitTwoPartAreas (interval, structure.segmentations.back (), split_settings);
-    measured_joints.push_back (measureJoints (interval, structure.segmentations.back (), structure.cones.intervals[i]));
-    reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
-  }
-  const int min_seen = std::min (minimum_intervals_seen_, static_cast<int> (intervals_.size ()));
-  std::vector<std::vector<bool>> stiff;
-  for (std::size_t i = 0; i < intervals_.size (); ++i)
-    stiff.push_back (stiffJoints (measured_joints, i, min_bend, radius, min_seen));
-  std::vector<GlobalJoint> global;
-  std::vector<PartialStructure> partials;
-  for (std::size_t i = 0; i < intervals_.size (); ++i)
-  {
-    const AlignedInterval& interval = *intervals_[i];
-    partials.push_back (partialStructure (interval, structure.segmentations[i], structure.cones.intervals[i],
-                                          std::move (measured_joints[i]), stiff[i], min_bend));
+    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i], min_bend));
     const std::string name =
         "interval [" + std::to_string (interval.interval.begin) + ", " + std::to_string (interval.interval.end) + "]";
     if (partials.back ().joints.empty ())
@@ -782,7 +721,9 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
       structure.warnings.push_back (name + ": every joint bends less than " + formatDegrees (minimum_bend_)
                                     + " degrees (setMinimumBend); all are kept, though some may be noise");
     identifyJoints (partials.back (), interval.interval.begin, radius, global);
+    reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
   }
+  const int min_seen = std::min (minimum_intervals_seen_, static_cast<int> (intervals_.size ()));
   if (!dropJointsSeenInFewIntervals (partials, structure.segmentations, global, min_seen))
     structure.warnings.push_back ("every joint was measured in fewer than " + std::to_string (min_seen)
                                   + " intervals (setMinimumIntervalsSeen); all are kept, though some may be noise");

@@ -26,7 +26,8 @@ namespace kinematics {
   *
   * With several intervals (setIntegrateIntervals, default on), cones are matched between
   * contiguous intervals by their leaves at the boundary frames (6.1.1.2), erroneous cones are
-  * rejected (eq. 7, 6.1.1.3, and cones a contact cut short: setMinimumAnnulusRatio), cones missing from an interval are mapped into it (eq. 8,
+  * rejected (eq. 7, 6.1.1.3, and beyond the paper cones that a contact cut short:
+  * setMinimumAnnulusRatio), cones missing from an interval are mapped into it (eq. 8,
   * 6.1.1.4) and the non-rigid annulus labels are shared by all matched cones (6.1.3), by the
   * vote of sharedNonRigidFlags ().
   */
