@@ -254,7 +254,8 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
   const fs::path frames = makeFrames ();
   for (const char* options : {"--mu sometimes", "--bins 1", "--threads -3", "--stop-after everything",
                               "--theta-r -1", "--theta-r often", "--split-areas maybe", "--constraint-weight 0",
-                              "--constraint-weight nan", "--constraint-weight 0.05x", "--no-such-option"})
+                              "--constraint-weight nan", "--constraint-weight 0.05x", "--min-annulus-ratio 2",
+                              "--no-such-option"})
   {
     const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " " + options);
     EXPECT_EQ (run.exit_code, 2) << options;
