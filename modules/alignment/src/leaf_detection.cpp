@@ -305,14 +305,13 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
     for (std::size_t a = 0; a < alive.size (); ++a)
     {
       LeafTrack& track = tracks[alive[a]];
-      const int n = track.vertices.back ();
       const int m = matches[a];
       if (m >= 0)
       {
         track.vertices.push_back (leaves[t + 1][m]);
-        track_normals[alive[a]] = normalOf (t + 1, static_cast<std::size_t> (m));
+        track_normals[alive[a]] = candidate_normals[m];
         if (bridge_length[alive[a]] == 0)
-          velocity[alive[a]] = next.vertex (leaves[t + 1][m]) - now.vertex (n);
+          velocity[alive[a]] = candidates[m] - tips[a];
         bridge_length[alive[a]] = 0;
       }
       else if (bridge_length[alive[a]] < max_bridged)
@@ -320,7 +319,7 @@ trackLeaves (const std::vector<const TriangleMesh*>& frames, const std::vector<s
         // Where the tip would be had it kept its last velocity (a fast foot would otherwise
         // leave the nearest vertex behind on its side).
         ++bridge_length[alive[a]];
-        const Eigen::Vector3d predicted = now.vertex (n) + velocity[alive[a]];
+        const Eigen::Vector3d predicted = tips[a] + velocity[alive[a]];
         Eigen::Index closest = 0;
         (next.vertices ().rowwise () - predicted.transpose ()).rowwise ().squaredNorm ().minCoeff (&closest);
         track.vertices.push_back (static_cast<int> (closest));
