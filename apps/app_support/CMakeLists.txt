@@ -1,5 +1,6 @@
-# What every command-line program shares: the progress bar and the error-to-exit-code rule.
-add_library(pcl_kinematics_app_support STATIC progress_bar.cpp app_main.cpp)
+# What every command-line program shares: the progress bar, the error-to-exit-code rule and
+# the layout of the sequence folders that programs write.
+add_library(pcl_kinematics_app_support STATIC progress_bar.cpp app_main.cpp sequence_output.cpp)
 target_include_directories(pcl_kinematics_app_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pcl_kinematics_app_support PUBLIC pcl_kinematics::common CLI11::CLI11)
 pcl_kinematics_set_warnings(pcl_kinematics_app_support)

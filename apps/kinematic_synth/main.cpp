@@ -10,6 +10,7 @@
 
 #include <app_main.h>
 #include <progress_bar.h>
+#include <sequence_output.h>
 
 #include <CLI/CLI.hpp>
 
@@ -17,7 +18,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -41,30 +41,6 @@ struct Options
   std::string output;
   bool quiet = false;
 };
-
-std::string
-frameName (int f)
-{
-  char name[32];
-  std::snprintf (name, sizeof (name), "frame_%04d.ply", f);
-  return name;
-}
-
-/** Removes what an earlier run left in \a dir: its ground truth first, so that an interrupted
-  * run never leaves a ground truth beside frames it does not describe, then its frame files.
-  */
-void
-removeEarlierOutput (const fs::path& dir)
-{
-  fs::remove (dir / "ground_truth.json");
-  const std::regex frame_file ("frame_[0-9]{4,}\\.ply");
-  std::vector<fs::path> stale;
-  for (const fs::directory_entry& entry : fs::directory_iterator (dir))
-    if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), frame_file))
-      stale.push_back (entry.path ());
-  for (const fs::path& path : stale)
-    fs::remove (path);
-}
 
 std::string
 joined (const std::vector<int>& values)
@@ -100,7 +76,7 @@ run (const Options& options)
   generator.generate (sequence);
 
   fs::create_directories (dir);
-  removeEarlierOutput (dir);
+  kin::apps::removeEarlierSequence (dir);
   const kin::ProgressCallback progress = bar.callback ();
   const int frames = sequence.frames.size ();
   int fewest = sequence.frames[0].vertexCount (), most = fewest;
@@ -108,7 +84,7 @@ run (const Options& options)
   {
     kin::io::MeshAttributes attributes;
     attributes.labels = sequence.labels[f];
-    kin::io::saveMesh ((dir / frameName (f)).string (), sequence.frames[f], attributes);
+    kin::io::saveMesh ((dir / kin::apps::sequenceFrameName (f)).string (), sequence.frames[f], attributes);
     fewest = std::min (fewest, sequence.frames[f].vertexCount ());
     most = std::max (most, sequence.frames[f].vertexCount ());
     kin::reportProgress (progress, "write", static_cast<std::size_t> (f + 1), static_cast<std::size_t> (frames));
