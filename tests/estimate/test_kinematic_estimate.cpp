@@ -287,3 +287,54 @@ TEST_F (KinematicEstimate, ShortRealCaptureRunsToTheEndWithFiveTips)
   EXPECT_EQ (tips, 5);
   EXPECT_GT (estimate.jointCount (), tips);
 }
+
+// The rigged cow of ../shared/data: its poses bend one joint each, so each joint bends in one
+// frame of eight. Its frames share one connectivity, so the motions are exact and such a joint
+// must not be dropped as stiff (setMinimumBend): both hocks are found. A regression floor on
+// real ground truth, below the figures measured (doc/kinematics.md: error 1.73%, recall 4/7).
+TEST_F (KinematicEstimate, RiggedCowKeepsTheJointsThatBendInOnePoseOnly)
+{
+  PCL_KINEMATICS_REQUIRE_DATA ("cow-all");
+  for (const char* program : {"kinematic_rig", "kinematic_eval"})
+    if (!fs::exists (test::appPath (program)))
+      GTEST_SKIP () << program << " is not built";
+  const fs::path cow = dir_ / "cow";
+  const auto made = test::runApp ("kinematic_rig", "--quiet --skeleton " + (data_dir / "cow.tgf").string () +
+                                                       " --rest " + (data_dir / "cow.obj").string () + " --poses " +
+                                                       (data_dir / "poses-2").string () + " --output " + cow.string (),
+                                  dir_);
+  ASSERT_EQ (made.exit_code, 0) << made.err;
+  const fs::path out = dir_ / "cow.out";
+  const auto run = estimate ("--input " + cow.string () + " --output " + out.string ());
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const auto scored = test::runApp ("kinematic_eval", "--json --estimate " + (out / "skeleton.json").string () +
+                                                          " --truth " + (cow / "ground_truth.json").string (),
+                                    dir_);
+  ASSERT_EQ (scored.exit_code, 0) << scored.err;
+  const nlohmann::json figures = nlohmann::json::parse (scored.out);
+  EXPECT_GE (figures["recall"].get<double> (), 0.5);
+  EXPECT_LE (figures["joint_error_mean"].get<double> (), 2.5);
+
+  // The hocks (TGF joints 11 and 13) are each within 2% of the diagonal of an estimated joint
+  // in every frame on average.
+  const Skeleton truth = io::readSkeleton ((cow / "ground_truth.json").string ());
+  const Skeleton estimated = io::readSkeleton ((out / "skeleton.json").string ());
+  for (int hock : {10, 12})
+  {
+    double nearest = std::numeric_limits<double>::infinity ();
+    for (int j = 0; j < estimated.jointCount (); ++j)
+    {
+      double sum = 0.0;
+      int known = 0;
+      for (int f = 0; f < truth.frameCount (); ++f)
+        if (estimated.positions[f][j])
+        {
+          sum += (*estimated.positions[f][j] - *truth.positions[f][hock]).norm ();
+          ++known;
+        }
+      if (known > 0)
+        nearest = std::min (nearest, sum / known);
+    }
+    EXPECT_LT (nearest, 0.02 * *truth.bbox_diagonal) << truth.joints[hock].name;
+  }
+}

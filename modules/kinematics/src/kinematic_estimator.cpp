@@ -114,15 +114,25 @@ sharedFraction (const std::vector<int>& a, const std::vector<int>& b)
 }
 
 /** How far rigid areas turn against each other: the largest relativeTurn over pairs of \a parts
-  * (radians). */
+  * (radians), its \a quantile over the frames. */
 double
-bendAngle (const std::vector<std::vector<RigidMotion>>& parts)
+bendAngle (const std::vector<std::vector<RigidMotion>>& parts, double quantile)
 {
   double bend = 0.0;
   for (std::size_t p = 0; p < parts.size (); ++p)
     for (std::size_t q = p + 1; q < parts.size (); ++q)
-      bend = std::max (bend, relativeTurn (parts[p], parts[q]));
+      bend = std::max (bend, relativeTurn (parts[p], parts[q], quantile));
   return bend;
+}
+
+/** The quantile over the frames at which a joint's bend is measured. After Step II a few badly
+  * aligned frames can turn two areas against each other, so the bend must hold in a tenth of
+  * the frames; frames that came with one connectivity are exact, and a joint that bends in one
+  * frame only (a rig's test poses, a brief gesture) bends. */
+double
+bendQuantile (const AlignedInterval& interval)
+{
+  return interval.deformed ? 0.9 : 1.0;
 }
 
 /** Sets LocalJoint::track and along_cone of each joint of \a partial (one per non-rigid area
@@ -358,7 +368,7 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     LocalJoint joint;
     for (int f = 0; f < interval.frames.size (); ++f)
       joint.positions.push_back (pivotInFrame (motions, pivot, f));
-    joint.bend = bendAngle (motions);
+    joint.bend = bendAngle (motions, bendQuantile (interval));
     partial.joints.push_back (std::move (joint));
   }
 

@@ -129,7 +129,8 @@ public:
   getJointMatchDistance () const { return joint_match_distance_; }
 
   /** \brief A joint whose neighbouring rigid areas turn against each other by less than this
-    * over an interval (90th percentile over its frames, degrees) is dropped there: its areas
+    * over an interval (degrees; the 90th percentile over its frames after Step II, the largest
+    * turn where the frames came with one connectivity and are exact) is dropped there: its areas
     * become rigid and its bones are contracted (default 8; 0: keep every joint). A merge-error
     * cluster boundary inside a rigid segment is alignment noise, and a joint that bends less
     * than a few degrees cannot be told from a rigid segment. Where every joint of an interval
