@@ -148,3 +148,34 @@ TEST (TopologySegmenter, RejectsEmptyInputNamingTheFrame)
   segmenter.setHistogramBins (1);
   EXPECT_THROW (segmenter.segment (intervals), KinematicsException);
 }
+
+// A large jump in shape for one frame (a rig's test pose): mu's histogram changes as sharply
+// as at a topology change. With a new triangulation per frame the mu rule cuts there, as the
+// paper's rule does; with one connectivity the frames are one surface, whose topology cannot
+// change, and nothing is cut.
+TEST (TopologySegmenter, FramesOfOneConnectivityAreNeverCutByMu)
+{
+  const auto jumpingEllipsoid = [] (bool fixed_connectivity) {
+    auto sequence = std::make_shared<MeshSequence> ();
+    for (int f = 0; f < 24; ++f)
+    {
+      const TriangleMesh sphere = synthetic::makeIcosphere (1.0, fixed_connectivity ? 3 : 3 + f % 2);
+      Vertices v = sphere.vertices ();
+      const double stretch = f == 12 ? 6.0 : 2.0 + 0.05 * std::sin (0.4 * f);
+      v.col (0) *= stretch;
+      sequence->addFrame (sphere.withVertices (v));
+    }
+    return sequence;
+  };
+  TopologySegmenter retriangulated;
+  retriangulated.setInputSequence (jumpingEllipsoid (false));
+  std::vector<Interval> intervals;
+  retriangulated.segment (intervals);
+  ASSERT_GT (intervals.size (), 1u) << "the jump does not look like a topology change to mu: the test checks nothing";
+
+  TopologySegmenter one_surface;
+  one_surface.setInputSequence (jumpingEllipsoid (true));
+  one_surface.segment (intervals);
+  EXPECT_EQ (intervals.size (), 1u);
+  EXPECT_LT (one_surface.getCorrelations ()[11], 1.0 - one_surface.getMinimumDrop ());
+}

@@ -128,14 +128,6 @@ compressCoordinates (GeodesicCoordinates& x, double c)
   x = (c * (x.array () / c).log1p ()).matrix ();
 }
 
-bool
-sameConnectivity (const TriangleMesh& a, const TriangleMesh& b)
-{
-  if (a.topologyPtr () == b.topologyPtr ())
-    return true;
-  return a.vertexCount () == b.vertexCount () && a.faces ().rows () == b.faces ().rows () && a.faces () == b.faces ();
-}
-
 /** Components with more than one vertex (unreferenced vertices are components of their own). */
 int
 surfacePieces (const TriangleMesh& mesh)
@@ -325,7 +317,7 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   const TriangleMesh& reference = sequence[result.reference_frame];
   bool shared = true;
   for (int f = interval.begin; f <= interval.end && shared; ++f)
-    shared = sameConnectivity (sequence[f], reference);
+    shared = sequence[f].sharesConnectivityWith (reference);
   if (shared)
   {
     // Already time-coherent (the crane): nothing to deform.

@@ -103,5 +103,13 @@ TriangleMesh::boundingBoxDiagonal () const
   return (boundingBoxMax () - boundingBoxMin ()).norm ();
 }
 
+bool
+TriangleMesh::sharesConnectivityWith (const TriangleMesh& other) const
+{
+  if (topology_ == other.topology_)
+    return true;
+  return vertexCount () == other.vertexCount () && faces ().rows () == other.faces ().rows () && faces () == other.faces ();
+}
+
 }  // namespace kinematics
 }  // namespace pcl

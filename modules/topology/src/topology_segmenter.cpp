@@ -143,12 +143,15 @@ TopologySegmenter::segment (std::vector<Interval>& intervals)
   // event seen through mu, and is not cut again.
   std::vector<int> cuts = use_signature_ ? findSignatureCuts () : std::vector<int> ();
   const std::size_t signature_cuts = cuts.size ();
+  // Two frames with the same triangles are one surface in two poses: whatever mu does between
+  // them (a large pose change between a rig's test poses), their topology is the same.
+  const MeshSequence& sequence = *sequence_;
   for (int mu_cut : findMuCuts ())
   {
     const bool same_event = std::any_of (cuts.begin (), cuts.begin () + signature_cuts, [&] (int cut) {
       return std::abs (cut - mu_cut) <= kSuppressionRadius;
     });
-    if (!same_event)
+    if (!same_event && !sequence[mu_cut].sharesConnectivityWith (sequence[mu_cut - 1]))
       cuts.push_back (mu_cut);
   }
   std::sort (cuts.begin (), cuts.end ());

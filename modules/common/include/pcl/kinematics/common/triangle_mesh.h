@@ -75,6 +75,13 @@ public:
   const MeshTopology::ConstPtr&
   topologyPtr () const { return topology_; }
 
+  /** \brief True when \a other has exactly this mesh's vertex count and triangles (the same
+    * connectivity, shared or equal): the two are then one surface in two poses, with the same
+    * topology and a known vertex correspondence.
+    */
+  bool
+  sharesConnectivityWith (const TriangleMesh& other) const;
+
   /** \brief Length of each edge of topology().edges(). */
   const Eigen::VectorXd&
   edgeLengths () const { return edge_lengths_; }

@@ -40,7 +40,9 @@ struct TopologySignature
   *  - d(t) > getMinimumDrop () (an absolute floor: tiny drops are never topology), and
   *  - d(t) > getDropRatio () x the median of d over getBaselineWindow () frames on each side
   *    (the spike stands out of the sequence's own motion and noise level), and
-  *  - d(t) is the largest candidate within 2 frames (one cut per spike).
+  *  - d(t) is the largest candidate within 2 frames (one cut per spike), and
+  *  - (beyond the paper) frames t and t+1 do not have the same triangles: such frames are one
+  *    surface in two poses, so their topology cannot differ, however far apart the poses are.
   *
   * The signature rule (beyond the paper, on by default). A hand that touches the body adds a
   * handle through which few shortest paths run: on our synthetic contact sequences it lowers
