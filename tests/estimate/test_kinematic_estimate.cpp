@@ -290,8 +290,9 @@ TEST_F (KinematicEstimate, ShortRealCaptureRunsToTheEndWithFiveTips)
 
 // The rigged cow of ../shared/data: its poses bend one joint each, so each joint bends in one
 // frame of eight. Its frames share one connectivity, so the motions are exact and such a joint
-// must not be dropped as stiff (setMinimumBend): both hocks are found. A regression floor on
-// real ground truth, below the figures measured (doc/kinematics.md: error 1.73%, recall 4/7).
+// must not be dropped as stiff (setMinimumBend) or straight (setMinimumArticulation): both
+// hocks are found. A regression floor on real ground truth, below the figures measured
+// (doc/kinematics.md: error 1.66%, recall 5/7).
 TEST_F (KinematicEstimate, RiggedCowKeepsTheJointsThatBendInOnePoseOnly)
 {
   PCL_KINEMATICS_REQUIRE_DATA ("cow-all");

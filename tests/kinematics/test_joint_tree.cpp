@@ -114,6 +114,8 @@ TEST (JointTree, BoneAngleRangeIsThePercentileRangeOfTheAngleAtTheJoint)
   // The knee's angle between hip and ankle goes from 180 to 140 degrees evenly: the 5th to
   // 95th percentile is 90% of the range.
   EXPECT_NEAR (boneAngleRange (tracks, 1, 0, 3), 0.9 * 40.0, 1e-9);
+  EXPECT_NEAR (boneAngleRange (tracks, 1, 0, 3, 0.0), 40.0, 1e-9);  // untrimmed: the whole range
+  EXPECT_THROW (boneAngleRange (tracks, 1, 0, 3, 0.5), KinematicsException);
   EXPECT_NEAR (boneAngleRange (tracks, 2, 1, 3), 0.0, 1e-6);
   JointTracks unknown = tracks;
   for (std::size_t f = 1; f < unknown.size (); ++f)

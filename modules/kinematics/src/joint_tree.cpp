@@ -93,8 +93,10 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
 }
 
 double
-boneAngleRange (const JointTracks& tracks, int j, int a, int b)
+boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim)
 {
+  if (!(trim >= 0.0 && trim < 0.5))
+    throw KinematicsException ("boneAngleRange: the trimmed fraction must be in [0, 0.5), got " + std::to_string (trim));
   std::vector<double> angles;
   for (const auto& frame : tracks)
     if (frame[j] && frame[a] && frame[b])
@@ -105,12 +107,12 @@ boneAngleRange (const JointTracks& tracks, int j, int a, int b)
     }
   if (angles.size () < 2)
     return std::numeric_limits<double>::infinity ();
-  return percentile (angles, 0.95) - percentile (angles, 0.05);
+  return percentile (angles, 1.0 - trim) - percentile (angles, trim);
 }
 
 int
 removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
-                      std::vector<int>& parent, double min_range)
+                      std::vector<int>& parent, double min_range, double trim)
 {
   const int count = static_cast<int> (parent.size ());
   if (static_cast<int> (limb.size ()) != count || static_cast<int> (is_tip.size ()) != count)
@@ -136,7 +138,7 @@ removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, c
       const int a = neighbours[j][0], b = neighbours[j][1];
       if (limb[a] != limb[j] || limb[b] != limb[j])
         continue;
-      const double range = boneAngleRange (tracks, j, a, b);
+      const double range = boneAngleRange (tracks, j, a, b, trim);
       if (range < smallest)
       {
         smallest = range;

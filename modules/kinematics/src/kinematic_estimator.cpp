@@ -782,7 +782,10 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   // Beyond the paper: a limb joint whose neighbours stay in line is a cut inside one segment.
   std::vector<int> limb (global.size ());
   std::transform (global.begin (), global.end (), limb.begin (), [] (const GlobalJoint& g) { return g.track; });
-  if (removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_) > 0)
+  // Exact motions (no interval deformed by Step II) have no badly measured frame to trim.
+  const bool exact = std::none_of (intervals_.begin (), intervals_.end (),
+                                   [] (const AlignedInterval::ConstPtr& interval) { return interval->deformed; });
+  if (removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_, exact ? 0.0 : 0.05) > 0)
     dropRemovedJoints (parent, tracks, structure);
 
   auto measured = std::make_shared<Skeleton> ();

@@ -34,12 +34,14 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
                                const JointTracks& tracks, int root);
 
 /** \brief The range of the angle at joint \a j between its bones to \a a and \a b over the
-  * frames where all three are known: the 95th minus the 5th percentile, in degrees (a
-  * percentile, so that a few badly measured frames do not make a straight joint bend). Infinite
-  * when they are known together in fewer than two frames.
+  * frames where all three are known: the (1 - \a trim) minus the \a trim quantile, in degrees
+  * (by default the 95th minus the 5th percentile, so that a few badly measured frames do not
+  * make a straight joint bend; 0: the whole range, for exact measurements). Infinite when they
+  * are known together in fewer than two frames.
+  * \throws KinematicsException when \a trim is not in [0, 0.5).
   */
 double
-boneAngleRange (const JointTracks& tracks, int j, int a, int b);
+boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim = 0.05);
 
 /** \brief Removes from a tree the joints that do not articulate, beyond the paper: an interior
   * joint of one limb (it and its two tree neighbours carry the same \a limb number >= 0) whose
@@ -53,11 +55,12 @@ boneAngleRange (const JointTracks& tracks, int j, int a, int b);
   * \param[in,out] parent the tree (-1 for the root); a removed joint's children take its parent
   *                and it gets parent -2
   * \param[in] min_range degrees; 0 removes nothing
+  * \param[in] trim the quantiles of boneAngleRange ()
   * \return the number of joints removed
   */
 int
 removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
-                      std::vector<int>& parent, double min_range);
+                      std::vector<int>& parent, double min_range, double trim = 0.05);
 
 }  // namespace kinematics
 }  // namespace pcl

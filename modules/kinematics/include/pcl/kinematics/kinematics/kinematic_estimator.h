@@ -146,7 +146,8 @@ public:
   /** \brief A joint inside one limb whose bone angle varies by less than this over the
     * sequence is removed from the tree and its bones become one (removeStraightJoints (),
     * degrees; default 8: EVALUATION.md's 10 degrees of a joint that bends, read on the 5th to
-    * 95th percentile; 0: keep every joint). Beyond the paper: a mid-segment non-rigid area left
+    * 95th percentile, or on the whole range where no interval was deformed by Step II; 0: keep
+    * every joint). Beyond the paper: a mid-segment non-rigid area left
     * by alignment noise can pass setMinimumBend () against a neighbouring area that reaches
     * across the real joint, yet the joints on either side of it stay in line.
     */
