@@ -108,6 +108,7 @@ TEST (RigIo, BadSkeletonsAreNamedWithTheProblem)
   expectError ("1 0 0 0\n2 1 0 0\n3 2 0 0\n#\n1 2\n", "2 trees");
   expectError ("1 0 0 0\n2 1 0 0\n3 2 0 0\n4 3 0 0\n#\n1 2\n3 4\n4 3\n", "cycle");
   expectError ("1 0 0 0\n2 1 0 0\n3 2 0 0\n#\n2 3\n3 2\n1 1\n", "to itself");
+  expectError ("1 0 0 0\n2 1 0 0\n#\n1 2\n2 1\n", "no root");
   expectError ("1 0 0 0\n#\n", "at least one bone");
   EXPECT_THROW (parseBoneTransforms ("1 0 0\n0 1 0\n0 0 1\n", 1, "p.Tmat"), KinematicsException);
   EXPECT_THROW (parseBoneTransforms ("1 0 0\n0 1 0\n0 0 1\n0 0 x\n", 1, "p.Tmat"), KinematicsException);

@@ -2,13 +2,13 @@
 // posed rig built from them.
 
 #include <pcl/kinematics/io/rig_io.h>
-#include <pcl/kinematics/io/text_file.h>
 
 #include "text_parsing.h"
 
-#include <Eigen/Geometry>
-
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/io/text_file.h>
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <string>
@@ -64,7 +64,9 @@ checkTree (const Rig& rig, const std::string& origin)
   int roots = 0;
   for (int j = 0; j < joints; ++j)
     roots += parent[j] < 0 ? 1 : 0;
-  if (roots != 1)
+  if (roots == 0)
+    throw KinematicsException ("every joint has a parent: the bones make a cycle and there is no root", origin);
+  if (roots > 1)
     throw KinematicsException ("the bones make " + std::to_string (roots) + " trees, not one", origin);
   // With one root and one parent per other joint, a joint that does not reach the root lies on
   // a cycle.

@@ -135,6 +135,16 @@ bendQuantile (const AlignedInterval& interval)
   return interval.deformed ? 0.9 : 1.0;
 }
 
+/** The share of frames trimmed from each end of a bone angle's range (removeStraightJoints) for
+  * the same reason: none where no interval was deformed by Step II. */
+double
+angleRangeTrim (const std::vector<AlignedInterval::ConstPtr>& intervals)
+{
+  const bool exact = std::none_of (intervals.begin (), intervals.end (),
+                                   [] (const AlignedInterval::ConstPtr& interval) { return interval->deformed; });
+  return exact ? 0.0 : 0.05;
+}
+
 /** Sets LocalJoint::track and along_cone of each joint of \a partial (one per non-rigid area
   * group, numbered by SurfaceArea::joint) that lies on a cone: the place along its extremity
   * by which intervals that moved far apart are still told the same joint (identifyJoints). */
@@ -782,10 +792,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   // Beyond the paper: a limb joint whose neighbours stay in line is a cut inside one segment.
   std::vector<int> limb (global.size ());
   std::transform (global.begin (), global.end (), limb.begin (), [] (const GlobalJoint& g) { return g.track; });
-  // Exact motions (no interval deformed by Step II) have no badly measured frame to trim.
-  const bool exact = std::none_of (intervals_.begin (), intervals_.end (),
-                                   [] (const AlignedInterval::ConstPtr& interval) { return interval->deformed; });
-  if (removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_, exact ? 0.0 : 0.05) > 0)
+  if (removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_, angleRangeTrim (intervals_)) > 0)
     dropRemovedJoints (parent, tracks, structure);
 
   auto measured = std::make_shared<Skeleton> ();
