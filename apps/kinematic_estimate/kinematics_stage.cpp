@@ -202,6 +202,7 @@ estimateStructure (const std::vector<AlignedInterval>& aligned, const Kinematics
   estimator.setMinimumBend (options.minimum_bend);
   estimator.setMinimumArticulation (options.minimum_articulation);
   estimator.setSplitTwoPartAreas (options.split_areas);
+  estimator.setFitPartsToInput (options.fit_parts_to_input);
   estimator.setMinimumIntervalsSeen (options.minimum_intervals);
   estimator.setInputIntervals (aligned);
   estimator.setProgressCallback (progress);
@@ -218,6 +219,7 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
   report.json ()["parameters"]["skeleton"] = {{"minimum_bend", options.minimum_bend},
                                               {"minimum_articulation", options.minimum_articulation},
                                               {"split_areas", options.split_areas},
+                                              {"fit_parts_to_input", options.fit_parts_to_input},
                                               {"minimum_intervals", options.minimum_intervals}};
   std::vector<std::vector<int>> labels;
   for (const IntervalSegmentation& segmentation : structure.segmentations)

@@ -566,6 +566,12 @@ main (int argc, char** argv)
                   "a joint between them (beyond the paper: finds hips and shoulders inside trunk areas)")
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--fit-parts-to-input", options.cones.fit_parts_to_input,
+                  "Place each joint by its rigid neighbours' motions fitted to the input surfaces (point-to-plane "
+                  "ICP) instead of to Step II's aligned frames, which let limbs slide along their axes (beyond the "
+                  "paper)")
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--min-intervals", options.cones.minimum_intervals,
                   "Joints (not tips) measured in fewer intervals than this are dropped, capped at the number of "
                   "intervals (1: keep every joint)")

@@ -24,5 +24,6 @@ pcl_kinematics_add_module(kinematics
     src/joint_pivot.cpp
     src/bone_length_optimizer.cpp
     src/joint_tree.cpp
-  PUBLIC_DEPS pcl_kinematics::geodesic
+    src/surface_rigid_fit.cpp
+  PUBLIC_DEPS pcl_kinematics::geodesic pcl_kinematics::alignment
   PRIVATE_DEPS Ceres::ceres)

@@ -234,6 +234,7 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   const MeshSequence& sequence = *sequence_;
   result = AlignedInterval ();
   result.interval = interval;
+  result.input = sequence_;
   result.reference_frame = interval.begin + (interval.size () - 1) / 2;
   const int reference_offset = result.reference_frame - interval.begin;
 

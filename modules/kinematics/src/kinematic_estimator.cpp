@@ -1,4 +1,5 @@
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
+#include <pcl/kinematics/kinematics/surface_rigid_fit.h>
 
 #include "disjoint_sets.h"
 
@@ -124,6 +125,15 @@ bendAngle (const std::vector<std::vector<RigidMotion>>& parts, double quantile)
       bend = std::max (bend, relativeTurn (parts[p], parts[q], quantile));
   return bend;
 }
+
+/** Point-to-plane ICP steps of a rigid area onto an input frame (setFitPartsToInput): the fit
+  * starts from Step II's motion, a few tenths of a percent of the diagonal off, and settles in
+  * well under ten. */
+constexpr int kPartFitIterations = 10;
+/** A fit that moves its area's centroid farther than this (fraction of the diagonal) from where
+  * Step II put it has slid off a part too small or too smooth to pin down; Step II's motion is
+  * kept. */
+constexpr double kPartFitMaxShift = 0.03;
 
 /** The quantile over the frames at which a joint's bend is measured. After Step II a few badly
   * aligned frames can turn two areas against each other, so the bend must hold in a tenth of
@@ -281,7 +291,7 @@ removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joi
   * goes to the joint geodesically nearest to the leaf (section 6.3.2's last step). */
 PartialStructure
 partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation,
-                  const IntervalCones& cones, double min_bend)
+                  const IntervalCones& cones, double min_bend, bool fit_to_input)
 {
   const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
@@ -354,7 +364,13 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
       rigid_neighbours[areas[b].joint].insert (a);
   }
   std::map<int, std::vector<RigidMotion>> area_motions;
+  std::map<int, std::vector<RigidMotion>> refined_motions;
   const int reference_index = interval.reference_frame - interval.interval.begin;
+  const bool on_input = fit_to_input && interval.deformed && interval.input;
+  std::vector<SurfaceProjection> projections (on_input ? static_cast<std::size_t> (interval.frames.size ()) : 0);
+  for (std::size_t f = 0; f < projections.size (); ++f)
+    projections[f].setInputMesh ((*interval.input)[interval.interval.begin + static_cast<int> (f)]);
+  const double max_shift = kPartFitMaxShift * reference.boundingBoxDiagonal ();
   for (std::size_t j = 0; j < joint_vertices.size (); ++j)
   {
     std::vector<Eigen::Vector3d> centroids = centroidTrack (interval, joint_vertices[j]);
@@ -366,18 +382,32 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
       continue;
     }
     std::vector<std::vector<RigidMotion>> motions;
+    std::vector<std::vector<RigidMotion>> fitted;
     for (int area : rigid_neighbours[j])
     {
       auto found = area_motions.find (area);
       if (found == area_motions.end ())
         found = area_motions.emplace (area, areaMotions (interval, areas[area].vertices)).first;
       motions.push_back (found->second);
+      if (on_input)
+      {
+        auto refined = refined_motions.find (area);
+        if (refined == refined_motions.end ())
+          refined = refined_motions
+                        .emplace (area, areaMotionsOnInput (interval, areas[area].vertices, projections,
+                                                            kPartFitIterations, max_shift))
+                        .first;
+        fitted.push_back (refined->second);
+      }
     }
-    const Eigen::Vector3d pivot = insideArea (fitJointPivot (motions, centroids[reference_index]),
+    // The bend test keeps Step II's motions: its threshold was set on them, and the fitted
+    // motions would make other joints pass it.
+    const std::vector<std::vector<RigidMotion>>& placing = on_input ? fitted : motions;
+    const Eigen::Vector3d pivot = insideArea (fitJointPivot (placing, centroids[reference_index]),
                                               interval.referenceMesh (), joint_vertices[j], centroids[reference_index]);
     LocalJoint joint;
     for (int f = 0; f < interval.frames.size (); ++f)
-      joint.positions.push_back (pivotInFrame (motions, pivot, f));
+      joint.positions.push_back (pivotInFrame (placing, pivot, f));
     joint.bend = bendAngle (motions, bendQuantile (interval));
     partial.joints.push_back (std::move (joint));
   }
@@ -732,7 +762,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
     if (split_two_part_areas_)
       splitTwoPartAreas (interval, structure.segmentations.back (), split_settings);
-    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i], min_bend));
+    partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i], min_bend,
+                                          fit_parts_to_input_));
     const std::string name =
         "interval [" + std::to_string (interval.interval.begin) + ", " + std::to_string (interval.interval.end) + "]";
     if (partials.back ().joints.empty ())

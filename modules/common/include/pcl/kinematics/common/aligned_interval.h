@@ -50,6 +50,10 @@ struct AlignedInterval
     * (0 where the input already had the reference connectivity).
     */
   std::vector<double> residuals;
+  /** \brief The input sequence the frames were aligned to (its frames interval.begin to
+    * interval.end), or null; Step III fits rigid parts to it.
+    */
+  MeshSequence::ConstPtr input;
   /** \brief False when the input frames already shared one connectivity and were used as
     * they are, without deformation.
     */

@@ -172,6 +172,22 @@ public:
   bool
   getSplitTwoPartAreas () const { return split_two_part_areas_; }
 
+  /** \brief Whether each joint is placed by its neighbouring rigid areas' motions fitted to the
+    * input surfaces (default true) rather than to Step II's aligned frames. Beyond the paper:
+    * Step II lets a limb slide along its own axis (its geodesic coordinates change as its
+    * joints bend), and the joint's pivot moves with the slide; the area itself is rigid, and
+    * point-to-plane ICP of its reference vertices onto each input frame
+    * (refineRigidMotionOnSurface ()) puts it where its own shape fits. The bend test
+    * (setMinimumBend ()) still reads Step II's motions. No effect on intervals that Step II did
+    * not deform.
+    */
+  void
+  setFitPartsToInput (bool fit) { fit_parts_to_input_ = fit; }
+
+  /** \brief Whether joints are placed by rigid areas fitted to the input surfaces. */
+  bool
+  getFitPartsToInput () const { return fit_parts_to_input_; }
+
   /** \brief A joint (not a tip) measured in fewer intervals than this is dropped, its bones
     * contracted (default 2, capped at the number of intervals; 1: keep every joint). Contact
     * cuts a sequence into short intervals whose own non-rigid areas, unpaired with any other
@@ -219,6 +235,7 @@ private:
   double minimum_articulation_ = kDefaultMinimumArticulation;
   int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
   bool split_two_part_areas_ = true;
+  bool fit_parts_to_input_ = true;
   ProgressCallback progress_;
 };
 
