@@ -394,8 +394,8 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
         auto refined = refined_motions.find (area);
         if (refined == refined_motions.end ())
           refined = refined_motions
-                        .emplace (area, areaMotionsOnInput (interval, areas[area].vertices, projections,
-                                                            kPartFitIterations, max_shift))
+                        .emplace (area, refineAreaMotionsOnInput (interval, areas[area].vertices, found->second,
+                                                                  projections, kPartFitIterations, max_shift))
                         .first;
         fitted.push_back (refined->second);
       }

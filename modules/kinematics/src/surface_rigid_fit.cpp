@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include <utility>
+
 namespace pcl {
 namespace kinematics {
 
@@ -56,10 +58,11 @@ refineRigidMotionOnSurface (const Vertices& reference, const std::vector<int>& p
 }
 
 std::vector<RigidMotion>
-areaMotionsOnInput (const AlignedInterval& interval, const std::vector<int>& vertices,
-                    const std::vector<SurfaceProjection>& projections, int iterations, double max_shift)
+refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int>& vertices,
+                          std::vector<RigidMotion> start, const std::vector<SurfaceProjection>& projections,
+                          int iterations, double max_shift)
 {
-  std::vector<RigidMotion> motions = areaMotions (interval, vertices);
+  std::vector<RigidMotion> motions = std::move (start);
   if (!interval.deformed || !interval.input || projections.size () != motions.size ())
     return motions;
   const Vertices& reference = interval.referenceMesh ().vertices ();

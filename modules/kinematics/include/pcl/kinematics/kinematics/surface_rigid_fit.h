@@ -27,14 +27,16 @@ refineRigidMotionOnSurface (const Vertices& reference, const std::vector<int>& p
                             const TriangleMesh& target, const SurfaceProjection& projection, int iterations,
                             double max_shift);
 
-/** \brief areaMotions () refined by refineRigidMotionOnSurface () on every frame of an interval
-  * that Step II deformed, against the input frames (AlignedInterval::input); as areaMotions ()
-  * where the interval was not deformed or has no input.
+/** \brief An area's motions of every frame of an interval (\a start, e.g. areaMotions ()) refined
+  * by refineRigidMotionOnSurface () against the input frames (AlignedInterval::input), except at
+  * the reference frame; \a start unchanged where the interval was not deformed by Step II or
+  * has no input.
   * \param[in] projections one SurfaceProjection per frame of the interval, on its input mesh
   */
 std::vector<RigidMotion>
-areaMotionsOnInput (const AlignedInterval& interval, const std::vector<int>& vertices,
-                    const std::vector<SurfaceProjection>& projections, int iterations, double max_shift);
+refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int>& vertices,
+                          std::vector<RigidMotion> start, const std::vector<SurfaceProjection>& projections,
+                          int iterations, double max_shift);
 
 }  // namespace kinematics
 }  // namespace pcl
