@@ -6,6 +6,7 @@
 
 #include <app_main.h>
 #include <progress_bar.h>
+#include <sequence_output.h>
 
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
 #include <pcl/kinematics/common/exceptions.h>
@@ -210,11 +211,7 @@ writeAlignment (const MeshSequence& input, const std::vector<AlignedInterval>& a
   std::filesystem::create_directories (folder);
   for (const AlignedInterval& result : aligned)
     for (int f = result.interval.begin; f <= result.interval.end; ++f)
-    {
-      char name[32];
-      std::snprintf (name, sizeof (name), "frame_%04d.ply", f);
-      io::saveMesh ((folder / name).string (), result.frames[f - result.interval.begin]);
-    }
+      io::saveMesh ((folder / apps::sequenceFrameName (f)).string (), result.frames[f - result.interval.begin]);
 
   nlohmann::json& json = report.json ();
   json["parameters"]["alignment"] = {{"leaf_radius", options.leaf_radius},
