@@ -143,6 +143,12 @@ TEST (JointTree, RemovesTheJointInTheMiddleOfARigidSegmentAndKeepsTheBendingOnes
   EXPECT_EQ (removeStraightJoints (stiff_knee, limb, is_tip, parent, 8.0), 2);
   EXPECT_EQ (parent, (std::vector<int>{-1, -2, -2, 0, 3}));
 
+  // A neighbour on the trunk (no limb; the knee here, as a hip is) does not protect it: a cut
+  // between a limb's first joint and the trunk is inside one segment all the same.
+  parent = {-1, 0, 1, 2, 3};
+  EXPECT_EQ (removeStraightJoints (tracks, {0, -1, 0, 0, 0}, is_tip, parent, 8.0), 1);
+  EXPECT_EQ (parent, (std::vector<int>{-1, 0, -2, 1, 3}));
+
   // 0 removes nothing.
   parent = {-1, 0, 1, 2, 3};
   EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 0.0), 0);

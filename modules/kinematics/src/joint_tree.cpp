@@ -136,7 +136,10 @@ removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, c
       if (is_tip[j] || parent[j] < 0 || neighbours[j].size () != 2 || limb[j] < 0)
         continue;
       const int a = neighbours[j][0], b = neighbours[j][1];
-      if (limb[a] != limb[j] || limb[b] != limb[j])
+      // A neighbour off every limb is on the trunk: a cut between a limb's first joint and the
+      // trunk (mid-thigh, between knee and hip) is as much inside one segment.
+      const auto sameSegment = [&] (int k) { return limb[k] == limb[j] || limb[k] < 0; };
+      if (!sameSegment (a) || !sameSegment (b))
         continue;
       const double range = boneAngleRange (tracks, j, a, b, trim);
       if (range < smallest)
