@@ -10,6 +10,7 @@
 
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/surface_denoiser.h>
 #include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/io/sequence_io.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
@@ -41,6 +42,9 @@ struct Options
   std::string stop_after = "skeleton";
   int threads = 0;
   bool quiet = false;
+  // Denoising, before Step I
+  int denoise_iterations = SurfaceDenoiser::kDefaultMaxIterations;
+  double denoise_roughness = SurfaceDenoiser::kDefaultTargetRoughness;
   // Step I
   int bins = 100;
   std::string mu_method = "sampled";
@@ -121,6 +125,34 @@ describeSequence (const MeshSequence& sequence, apps::RunReport& report)
   report.json ()["shares_connectivity"] = sequence.sharesConnectivity ();
   if (sequence.size () == 1)
     report.warn ("the sequence has one frame only: no motion to estimate a structure from");
+}
+
+/** Smooths the frames rougher than --denoise-roughness (SurfaceDenoiser) and reports what it
+  * found and did; a clean sequence comes back unchanged. */
+MeshSequence::ConstPtr
+denoiseInput (const MeshSequence::ConstPtr& sequence, const Options& options, apps::ProgressBar& bar,
+              apps::RunReport& report)
+{
+  report.beginStage ("denoise");
+  SurfaceDenoiser denoiser;
+  denoiser.setInputSequence (sequence);
+  denoiser.setMaxIterations (options.denoise_iterations);
+  denoiser.setTargetRoughness (options.denoise_roughness);
+  denoiser.setThreads (options.threads);
+  denoiser.setProgressCallback (bar.callback ());
+  auto denoised = std::make_shared<MeshSequence> ();
+  denoiser.denoise (*denoised);
+
+  const std::vector<int>& iterations = denoiser.getIterations ();
+  nlohmann::json& json = report.json ();
+  json["parameters"]["denoise"] = {{"max_iterations", options.denoise_iterations},
+                                   {"target_roughness", options.denoise_roughness}};
+  json["denoise"] = {{"input_roughness", denoiser.getInputRoughness ()}, {"iterations", iterations}};
+  const auto smoothed = std::count_if (iterations.begin (), iterations.end (), [] (int n) { return n > 0; });
+  if (smoothed > 0 && smoothed < static_cast<long> (iterations.size ()))
+    report.warn ("denoise: " + std::to_string (smoothed) + " of " + std::to_string (iterations.size ()) +
+                 " frames were rough enough to be smoothed (--denoise-roughness); the others were left as they were");
+  return smoothed > 0 ? denoised : sequence;
 }
 
 std::vector<Interval>
@@ -391,8 +423,9 @@ run (const Options& options)
   apps::RunReport report;
   report.json ()["parameters"]["threads"] = options.threads;
 
-  const MeshSequence::ConstPtr sequence = loadInput (options, bar, report);
-  describeSequence (*sequence, report);
+  const MeshSequence::ConstPtr input = loadInput (options, bar, report);
+  describeSequence (*input, report);
+  const MeshSequence::ConstPtr sequence = denoiseInput (input, options, bar, report);
   std::vector<Eigen::VectorXd> mu;
   const std::vector<Interval> intervals = runTopology (sequence, options, bar, report, mu);
   if (options.stop_after != "topology")
@@ -427,6 +460,18 @@ main (int argc, char** argv)
       ->check (CLI::NonNegativeNumber)
       ->capture_default_str ();
   app.add_flag ("-q,--quiet", options.quiet, "No progress on stderr");
+  auto* denoise = "Denoising (before Step I; beyond the paper)";
+  app.add_option ("--denoise-iterations", options.denoise_iterations,
+                  "Most Taubin smoothing steps per frame for frames rougher than --denoise-roughness (0: off)")
+      ->check (CLI::Range (0, 10000))
+      ->capture_default_str ()
+      ->group (denoise);
+  app.add_option ("--denoise-roughness", options.denoise_roughness,
+                  "Frames whose roughness (the median second difference of the normal Laplacian, in mean edge "
+                  "lengths) is above this are smoothed down to it; clean reconstructions measure 0.01-0.05")
+      ->check (CLI::Range (1e-6, 10.0))
+      ->capture_default_str ()
+      ->group (denoise);
   auto* step1 = "Step I (topology)";
   app.add_option ("--bins", options.bins, "Bins of the mu histogram (Eq. 2)")
       ->check (CLI::Range (2, 100000))

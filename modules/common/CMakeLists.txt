@@ -5,4 +5,5 @@ pcl_kinematics_add_module(common
     src/triangle_mesh.cpp
     src/mesh_sequence.cpp
     src/skeleton.cpp
+    src/surface_denoiser.cpp
   PUBLIC_DEPS Eigen3::Eigen)

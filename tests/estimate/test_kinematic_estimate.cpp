@@ -89,6 +89,31 @@ TEST_F (KinematicEstimate, WritesAReportWhoseIntervalsCoverTheSequence)
   EXPECT_TRUE (report["timings"].contains ("topology"));
 }
 
+// Noise along the normals (a depth camera's) is measured and smoothed before Step I; clean
+// frames are measured clean and left as they are.
+TEST_F (KinematicEstimate, NoisyFramesAreSmoothedBeforeStepIAndCleanOnesAreNot)
+{
+  const auto roughnessAndSteps = [this] (const std::string& extra) {
+    fs::remove_all (dir_ / "frames");
+    const fs::path frames = makeFrames (extra);
+    const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () +
+                               " --stop-after topology");
+    EXPECT_EQ (run.exit_code, 0) << run.err;
+    return nlohmann::json::parse (io::readTextFile ((dir_ / "out" / "report.json").string ()))["denoise"];
+  };
+  const nlohmann::json clean = roughnessAndSteps ("");
+  const nlohmann::json noisy = roughnessAndSteps ("--noise 0.004");
+  ASSERT_EQ (clean["iterations"].size (), 8u);
+  ASSERT_EQ (noisy["iterations"].size (), 8u);
+  for (int f = 0; f < 8; ++f)
+  {
+    EXPECT_EQ (clean["iterations"][f], 0) << "frame " << f;
+    EXPECT_LT (clean["input_roughness"][f].get<double> (), 0.06) << "frame " << f;
+    EXPECT_GT (noisy["iterations"][f], 0) << "frame " << f;
+    EXPECT_GT (noisy["input_roughness"][f].get<double> (), 0.1) << "frame " << f;
+  }
+}
+
 TEST_F (KinematicEstimate, ConesStageWritesLabelledReferenceMeshesAndTheConeList)
 {
   const fs::path frames = makeFrames ();
@@ -255,6 +280,7 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
   for (const char* options : {"--mu sometimes", "--bins 1", "--threads -3", "--stop-after everything",
                               "--theta-r -1", "--theta-r often", "--split-areas maybe", "--constraint-weight 0",
                               "--constraint-weight nan", "--constraint-weight 0.05x", "--min-annulus-ratio 2",
+                              "--denoise-iterations -1", "--denoise-roughness 0",
                               "--no-such-option"})
   {
     const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " " + options);
