@@ -1,6 +1,7 @@
 // kinematic_estimate: a mesh sequence in, its kinematic structure out (Steps I-III of
-// Mukasa et al. 2014): load, topology (Step I), alignment (Step II), kinematics (Step III:
-// cones, cylinders, the joint tree, fixed bone lengths), written as skeleton.json.
+// Mukasa et al. 2014): load, denoise (noisy captures only), topology (Step I), alignment
+// (Step II), kinematics (Step III: cones, cylinders, the joint tree, fixed bone lengths),
+// written as skeleton.json.
 #include "kinematics_stage.h"
 #include "run_report.h"
 
