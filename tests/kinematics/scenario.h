@@ -3,6 +3,7 @@
 // Scaffolding for the Step III tests: Step II's output as the generator gives it directly.
 
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
+#include <pcl/kinematics/common/surface_denoiser.h>
 #include <pcl/kinematics/common/aligned_interval.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 
@@ -72,7 +73,8 @@ makeScenario (const std::string& preset, std::uint64_t seed, double noise, int f
   return s;
 }
 
-/** As the pipeline sees it: frames re-triangulated independently (varying connectivity) and
+/** As the pipeline sees it: frames re-triangulated independently (varying connectivity),
+  * denoised where they are rough (SurfaceDenoiser's defaults, as kinematic_estimate does) and
   * aligned by Step II (GeodesicAligner) as one interval, its leaves found by Step II; each leaf's
   * tip joint is the ground-truth tip nearest it in the reference frame.
   */
@@ -87,8 +89,12 @@ makeAlignedScenario (const std::string& preset, std::uint64_t seed, double noise
   generator.setResolution (kResolution);
   Scenario s;
   generator.generate (s.sequence);
+  SurfaceDenoiser denoiser;
+  denoiser.setInputSequence (std::make_shared<const MeshSequence> (s.sequence.frames));
+  auto denoised = std::make_shared<MeshSequence> ();
+  denoiser.denoise (*denoised);
   GeodesicAligner aligner;
-  aligner.setInputSequence (std::make_shared<const MeshSequence> (s.sequence.frames));
+  aligner.setInputSequence (denoised);
   std::vector<AlignedInterval> aligned;
   aligner.align (aligned);
   s.interval = std::make_shared<AlignedInterval> (std::move (aligned.at (0)));

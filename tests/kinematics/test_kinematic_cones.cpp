@@ -249,24 +249,24 @@ TEST_P (KinematicConesOnBodies, MeasuredAgainstTheIssueBars)
 
 INSTANTIATE_TEST_SUITE_P (Bodies, KinematicConesOnBodies, ::testing::ValuesIn (bodyCases (101)), caseName);
 
-// Issue 5's bars as the pipeline meets them: frames re-triangulated independently and aligned
-// by Step II as one 24-frame interval, with the settings kinematic_estimate uses
+// Issue 5's bars as the pipeline meets them: frames re-triangulated independently, denoised
+// and aligned by Step II as one 24-frame interval, with the settings kinematic_estimate uses
 // (recommendedConeSettings (), theta_r = auto) and the same settings at theta_r = 1.2. Seeds
 // 111-116 were not used for anything else. Measured (bending limb joints in or within 2% of a
 // non-rigid area / inside cones; non-rigid areas within 3% of a joint / all):
 //                         leaves  theta_r  auto: joints  near     1.2: joints  near
-//   human 111 clean         4      1.85         6/10     7/14          10/10   0/5
-//   human 112 noisy         3      1.75         5/7      4/8            7/7    1/3
+//   human 111 clean         5      1.8          5/13     7/18          13/13   0/7
+//   human 112 noisy         5      1.7          7/13     8/19          11/13   0/7
 //   quadruped 113 clean     6      1.8          8/17    11/15          14/17   4/7
-//   quadruped 114 noisy     6      1.5          5/17     4/16          17/17   3/7
+//   quadruped 114 noisy     6      1.9          9/17    13/16          16/17   7/9
 //   octopus 115 clean       9      1.75        21/24    24/32          23/24   8/11
-//   octopus 116 noisy       8      1.55        16/24    24/37          24/24   8/8
+//   octopus 116 noisy       9      1.75        19/24    23/32          24/24   9/12
 // Neither bar holds. At 1.2 the merge-errors of Step II's output mostly exceed the threshold,
 // so whole cones become few long non-rigid areas: every joint lies in one, and their centroids
 // lie far from any joint. theta_r = auto cuts more, shorter areas: more of them near a joint,
 // but some joints fall between them (end to end it gives recall 0.72 against 0.29 for 1.2,
-// doc/kinematics.md). Step II also loses tips in these short intervals (3 and 4 of the human's
-// 5). The test asserts the range of theta_r = auto and a regression floor below the figures.
+// doc/kinematics.md). The test asserts the range of theta_r = auto and a regression floor
+// below the figures.
 class KinematicConesOnAlignedBodies : public ::testing::TestWithParam<BodyCase>
 {};
 
