@@ -141,19 +141,23 @@ denoiseInput (const MeshSequence::ConstPtr& sequence, const Options& options, ap
   denoiser.setTargetRoughness (options.denoise_roughness);
   denoiser.setThreads (options.threads);
   denoiser.setProgressCallback (bar.callback ());
-  auto denoised = std::make_shared<MeshSequence> ();
-  denoiser.denoise (*denoised);
+  const int rough = denoiser.measure ();
+  MeshSequence::ConstPtr result = sequence;
+  if (rough > 0)
+  {
+    auto denoised = std::make_shared<MeshSequence> ();
+    denoiser.denoise (*denoised);
+    result = denoised;
+  }
 
-  const std::vector<int>& iterations = denoiser.getIterations ();
   nlohmann::json& json = report.json ();
   json["parameters"]["denoise"] = {{"max_iterations", options.denoise_iterations},
                                    {"target_roughness", options.denoise_roughness}};
-  json["denoise"] = {{"input_roughness", denoiser.getInputRoughness ()}, {"iterations", iterations}};
-  const auto smoothed = std::count_if (iterations.begin (), iterations.end (), [] (int n) { return n > 0; });
-  if (smoothed > 0 && smoothed < static_cast<long> (iterations.size ()))
-    report.warn ("denoise: " + std::to_string (smoothed) + " of " + std::to_string (iterations.size ()) +
+  json["denoise"] = {{"input_roughness", denoiser.getInputRoughness ()}, {"iterations", denoiser.getIterations ()}};
+  if (rough > 0 && rough < sequence->size ())
+    report.warn ("denoise: " + std::to_string (rough) + " of " + std::to_string (sequence->size ()) +
                  " frames were rough enough to be smoothed (--denoise-roughness); the others were left as they were");
-  return smoothed > 0 ? denoised : sequence;
+  return result;
 }
 
 std::vector<Interval>

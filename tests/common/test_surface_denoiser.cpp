@@ -77,6 +77,8 @@ TEST (SurfaceDenoiser, SmoothsANoisySphereBackWithoutShrinkingIt)
 
   SurfaceDenoiser denoiser;
   denoiser.setInputSequence (sequenceOf ({noisy, sphere}));
+  EXPECT_EQ (denoiser.measure (), 1);  // the noisy frame only
+  EXPECT_EQ (denoiser.getIterations (), (std::vector<int>{0, 0}));
   MeshSequence denoised;
   denoiser.denoise (denoised);
 
@@ -95,6 +97,7 @@ TEST (SurfaceDenoiser, LeavesCleanFramesExactlyAsTheyWere)
   const TriangleMesh limb = thinLimb (3);
   SurfaceDenoiser denoiser;
   denoiser.setInputSequence (sequenceOf ({limb, limb}));
+  EXPECT_EQ (denoiser.measure (), 0);
   MeshSequence denoised;
   denoiser.denoise (denoised);
   EXPECT_EQ (denoiser.getIterations (), (std::vector<int>{0, 0}));
@@ -115,6 +118,7 @@ TEST (SurfaceDenoiser, StopsAtTheIterationCapAndZeroTurnsItOff)
   EXPECT_EQ (denoiser.getIterations ()[0], 3);
 
   denoiser.setMaxIterations (0);
+  EXPECT_EQ (denoiser.measure (), 0);
   denoiser.denoise (denoised);
   EXPECT_EQ (denoiser.getIterations ()[0], 0);
   EXPECT_EQ (denoised[0].vertices (), noisy.vertices ());
@@ -126,6 +130,7 @@ TEST (SurfaceDenoiser, RejectsBadSettings)
   SurfaceDenoiser denoiser;
   MeshSequence output;
   EXPECT_THROW (denoiser.denoise (output), KinematicsException);
+  EXPECT_THROW (denoiser.measure (), KinematicsException);
   denoiser.setInputSequence (sequenceOf ({synthetic::makeIcosphere (1.0, 1)}));
   denoiser.setTargetRoughness (0.0);
   EXPECT_THROW (denoiser.denoise (output), KinematicsException);

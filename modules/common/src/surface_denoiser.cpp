@@ -3,6 +3,7 @@
 #include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/common/surface_denoiser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <string>
@@ -12,14 +13,13 @@ namespace kinematics {
 
 namespace {
 
-/** The umbrella Laplacian: for each vertex, the mean of its neighbours minus itself (zero for
-  * an isolated vertex). */
+/** The umbrella Laplacian of \a vertices on \a topology: for each vertex, the mean of its
+  * neighbours minus itself (zero for an isolated vertex). */
 Vertices
-umbrellaLaplacian (const TriangleMesh& mesh)
+umbrellaLaplacian (const MeshTopology& topology, const Vertices& vertices)
 {
-  const std::vector<int>& offsets = mesh.topology ().neighborOffsets ();
-  const std::vector<int>& neighbors = mesh.topology ().neighbors ();
-  const Vertices& vertices = mesh.vertices ();
+  const std::vector<int>& offsets = topology.neighborOffsets ();
+  const std::vector<int>& neighbors = topology.neighbors ();
   Vertices laplacian = Vertices::Zero (vertices.rows (), 3);
   for (Eigen::Index v = 0; v < vertices.rows (); ++v)
   {
@@ -42,7 +42,8 @@ surfaceRoughness (const TriangleMesh& mesh)
     return 0.0;
   const std::vector<int>& offsets = mesh.topology ().neighborOffsets ();
   const std::vector<int>& neighbors = mesh.topology ().neighbors ();
-  const Eigen::VectorXd normal_laplacian = umbrellaLaplacian (mesh).cwiseProduct (mesh.vertexNormals ()).rowwise ().sum ();
+  const Eigen::VectorXd normal_laplacian =
+      umbrellaLaplacian (mesh.topology (), mesh.vertices ()).cwiseProduct (mesh.vertexNormals ()).rowwise ().sum ();
   std::vector<double> second_difference;
   second_difference.reserve (static_cast<std::size_t> (mesh.vertexCount ()));
   for (int v = 0; v < mesh.vertexCount (); ++v)
@@ -61,14 +62,12 @@ surfaceRoughness (const TriangleMesh& mesh)
 TriangleMesh
 taubinSmoothingStep (const TriangleMesh& mesh, double lambda, double mu)
 {
-  Vertices vertices = mesh.vertices () + lambda * umbrellaLaplacian (mesh);
-  TriangleMesh shrunk = mesh.withVertices (std::move (vertices));
-  vertices = shrunk.vertices () + mu * umbrellaLaplacian (shrunk);
-  return mesh.withVertices (std::move (vertices));
+  const Vertices shrunk = mesh.vertices () + lambda * umbrellaLaplacian (mesh.topology (), mesh.vertices ());
+  return mesh.withVertices (shrunk + mu * umbrellaLaplacian (mesh.topology (), shrunk));
 }
 
 void
-SurfaceDenoiser::denoise (MeshSequence& output)
+SurfaceDenoiser::checkSettings () const
 {
   if (!input_)
     throw KinematicsException ("SurfaceDenoiser: no input sequence (setInputSequence)");
@@ -78,21 +77,36 @@ SurfaceDenoiser::denoise (MeshSequence& output)
   if (max_iterations_ < 0)
     throw KinematicsException ("SurfaceDenoiser: the maximum number of iterations must be >= 0, got " +
                                std::to_string (max_iterations_));
+}
 
+int
+SurfaceDenoiser::measure ()
+{
+  checkSettings ();
   const int count = input_->size ();
-  std::vector<TriangleMesh> frames = input_->frames ();
   input_roughness_.assign (static_cast<std::size_t> (count), 0.0);
   iterations_.assign (static_cast<std::size_t> (count), 0);
+  parallelFor (count, threads_, [&] (int f) { input_roughness_[f] = surfaceRoughness ((*input_)[f]); });
+  if (max_iterations_ == 0)
+    return 0;
+  return static_cast<int> (std::count_if (input_roughness_.begin (), input_roughness_.end (),
+                                          [this] (double roughness) { return roughness > target_roughness_; }));
+}
+
+void
+SurfaceDenoiser::denoise (MeshSequence& output)
+{
+  measure ();
+  const int count = input_->size ();
+  std::vector<TriangleMesh> frames = input_->frames ();
   std::mutex progress_mutex;
   int done = 0;
   parallelFor (count, threads_, [&] (int f) {
-    double roughness = surfaceRoughness (frames[f]);
-    input_roughness_[f] = roughness;
-    for (int step = 0; step < max_iterations_ && roughness > target_roughness_; ++step)
+    for (double roughness = input_roughness_[f]; iterations_[f] < max_iterations_ && roughness > target_roughness_;
+         ++iterations_[f])
     {
       frames[f] = taubinSmoothingStep (frames[f]);
       roughness = surfaceRoughness (frames[f]);
-      ++iterations_[f];
     }
     const std::lock_guard<std::mutex> lock (progress_mutex);
     reportProgress (progress_, "denoise", static_cast<std::size_t> (++done), static_cast<std::size_t> (count));
