@@ -3,8 +3,8 @@
 // Scaffolding for the Step III tests: Step II's output as the generator gives it directly.
 
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
-#include <pcl/kinematics/common/surface_denoiser.h>
 #include <pcl/kinematics/common/aligned_interval.h>
+#include <pcl/kinematics/common/surface_denoiser.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 
 #include <cstdint>

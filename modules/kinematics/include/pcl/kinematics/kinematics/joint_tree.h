@@ -45,10 +45,11 @@ boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim = 0.
 
 /** \brief Removes from a tree the joints that do not articulate, beyond the paper: an interior
   * joint of one limb (it carries a \a limb number >= 0, and each of its two tree neighbours the
-  * same number or -1, the trunk's) whose boneAngleRange () is below \a min_range degrees. Its two neighbours stay in line, so it is
-  * the middle of one rigid segment (a non-rigid area that the noise of Step II's alignment put
-  * there), and its bones become one. The straightest such joint goes first and the others are
-  * tested again on the contracted tree. Tips, the root and branch points are never removed.
+  * same number or -1, the trunk's) whose boneAngleRange () is below \a min_range degrees. Its
+  * two neighbours stay in line, so it is the middle of one rigid segment (a non-rigid area that
+  * the noise of Step II's alignment put there), and its bones become one. The straightest such
+  * joint goes first and the others are tested again on the contracted tree. Tips, the root and
+  * branch points are never removed.
   * \param[in] tracks joint positions per frame
   * \param[in] limb per joint, the limb (cone track) it lies on, or -1
   * \param[in] is_tip per joint, whether it is a tip (never removed)
