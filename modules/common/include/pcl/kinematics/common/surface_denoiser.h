@@ -47,8 +47,12 @@ taubinSmoothingStep (const TriangleMesh& mesh, double lambda = 0.5, double mu = 
   * \code
   * pcl::kinematics::SurfaceDenoiser denoiser;
   * denoiser.setInputSequence (sequence);
-  * pcl::kinematics::MeshSequence denoised;
-  * denoiser.denoise (denoised);
+  * if (denoiser.measure () > 0)  // some frame is noisy; a clean sequence is used as it is
+  * {
+  *   auto denoised = std::make_shared<pcl::kinematics::MeshSequence> ();
+  *   denoiser.denoise (*denoised);
+  *   sequence = denoised;
+  * }
   * \endcode
   */
 class SurfaceDenoiser
