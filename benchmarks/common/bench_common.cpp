@@ -18,13 +18,9 @@ TriangleMesh
 noisySphere ()
 {
   const TriangleMesh sphere = synthetic::makeIcosphere (1.0, 5);
-  const double sigma = 0.3 * sphere.edgeLengths ().mean ();
   std::mt19937 random (5);
-  std::normal_distribution<double> normal (0.0, sigma);
-  Vertices vertices = sphere.vertices ();
-  for (Eigen::Index v = 0; v < vertices.rows (); ++v)
-    vertices.row (v) += normal (random) * sphere.vertexNormals ().row (v);
-  return sphere.withVertices (std::move (vertices));
+  std::normal_distribution<double> normal;
+  return synthetic::withNormalNoise (sphere, 0.3 * sphere.edgeLengths ().mean (), [&] { return normal (random); });
 }
 
 void

@@ -20,11 +20,8 @@ TriangleMesh
 withNormalNoise (const TriangleMesh& mesh, double sigma, unsigned seed)
 {
   std::mt19937 random (seed);
-  std::normal_distribution<double> normal (0.0, sigma);
-  Vertices vertices = mesh.vertices ();
-  for (Eigen::Index v = 0; v < vertices.rows (); ++v)
-    vertices.row (v) += normal (random) * mesh.vertexNormals ().row (v);
-  return mesh.withVertices (std::move (vertices));
+  std::normal_distribution<double> normal;
+  return synthetic::withNormalNoise (mesh, sigma, [&] { return normal (random); });
 }
 
 /** A thin limb: a unit icosphere squeezed to radius 0.15 across its long axis, so its edges are

@@ -4,6 +4,7 @@
 #include <pcl/kinematics/synthetic/body_presets.h>
 #include <pcl/kinematics/synthetic/ground_truth.h>
 #include <pcl/kinematics/synthetic/iso_surface.h>
+#include <pcl/kinematics/synthetic/primitives.h>
 #include <pcl/kinematics/synthetic/skinning.h>
 
 #include "random.h"
@@ -269,11 +270,7 @@ ArticulatedBodyGenerator::generate (SyntheticSequence& output) const
     for (int f = 0; f < frames_; ++f)
     {
       detail::Random random (seed_, "noise", static_cast<std::uint64_t> (f));
-      Vertices vertices = meshes[f].vertices ();
-      const Vertices& normals = meshes[f].vertexNormals ();
-      for (Eigen::Index v = 0; v < vertices.rows (); ++v)
-        vertices.row (v) += sigma * random.normal () * normals.row (v);
-      meshes[f] = meshes[f].withVertices (std::move (vertices));
+      meshes[f] = withNormalNoise (meshes[f], sigma, [&random] { return random.normal (); });
     }
   }
 

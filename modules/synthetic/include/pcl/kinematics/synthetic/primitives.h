@@ -2,6 +2,8 @@
 
 #include <pcl/kinematics/common/triangle_mesh.h>
 
+#include <utility>
+
 namespace pcl {
 namespace kinematics {
 namespace synthetic {
@@ -23,6 +25,22 @@ makeTorus (double major, double minor, int major_segments, int minor_segments);
   */
 TriangleMesh
 makeOpenCylinder (double radius, double height, int segments, int rings);
+
+/** \brief \a mesh with every vertex moved along its normal by \a sigma times a draw of
+  * \a standard_normal (a callable returning standard normal values, called once per vertex in
+  * vertex order): the depth noise of a capture rig, whose displacement has standard deviation
+  * and RMS \a sigma.
+  */
+template <typename StandardNormal>
+TriangleMesh
+withNormalNoise (const TriangleMesh& mesh, double sigma, StandardNormal&& standard_normal)
+{
+  Vertices vertices = mesh.vertices ();
+  const Vertices& normals = mesh.vertexNormals ();
+  for (Eigen::Index v = 0; v < vertices.rows (); ++v)
+    vertices.row (v) += sigma * standard_normal () * normals.row (v);
+  return mesh.withVertices (std::move (vertices));
+}
 
 }  // namespace synthetic
 }  // namespace kinematics
