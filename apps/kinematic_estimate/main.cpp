@@ -399,6 +399,22 @@ runAlignmentAndKinematics (const MeshSequence::ConstPtr& sequence, const std::ve
                               report.json ()["input"].get<std::string> (), options.output, report);
 }
 
+/** The files in \a output that a run writes: its reports and its frames in aligned/ and labels/. */
+std::vector<std::filesystem::path>
+resultFiles (const std::string& output)
+{
+  namespace fs = std::filesystem;
+  std::vector<fs::path> files{fs::path (output) / "report.json", fs::path (output) / "skeleton.json",
+                              fs::path (output) / "measured_skeleton.json"};
+  const std::regex result_name ("(frame_[0-9]+|interval_[0-9]+)\\.ply");
+  for (const char* folder : {"aligned", "labels"})
+    if (fs::is_directory (fs::path (output) / folder))
+      for (const auto& entry : fs::directory_iterator (fs::path (output) / folder))
+        if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), result_name))
+          files.push_back (entry.path ());
+  return files;
+}
+
 /** Checks the output folder before any work, and removes an earlier run's results from it so
   * that a run that fails leaves no stale report beside new frames. */
 void
@@ -408,22 +424,32 @@ prepareOutput (const std::string& output)
   if (fs::exists (output) && !fs::is_directory (output))
     throw KinematicsException ("--output '" + output + "' is a file, not a folder");
   fs::create_directories (output);
-  std::vector<fs::path> earlier{fs::path (output) / "report.json", fs::path (output) / "skeleton.json",
-                               fs::path (output) / "measured_skeleton.json"};
-  const std::regex result_name ("(frame_[0-9]+|interval_[0-9]+)\\.ply");
-  for (const char* folder : {"aligned", "labels"})
-    if (fs::is_directory (fs::path (output) / folder))
-      for (const auto& entry : fs::directory_iterator (fs::path (output) / folder))
-        if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), result_name))
-          earlier.push_back (entry.path ());
-  for (const fs::path& path : earlier)
+  for (const fs::path& path : resultFiles (output))
     fs::remove (path);
 }
 
-int
-run (const Options& options)
+/** After a failed run: removes what it wrote, and the folder itself if the run made it, so
+  * that no half-written result is left behind. */
+void
+discardOutput (const std::string& output, bool folder_was_there)
 {
-  prepareOutput (options.output);
+  namespace fs = std::filesystem;
+  std::error_code ignored;  // the run's own error is the one to report
+  if (!folder_was_there)
+  {
+    fs::remove_all (output, ignored);
+    return;
+  }
+  for (const fs::path& path : resultFiles (output))
+    fs::remove (path, ignored);
+  for (const char* folder : {"aligned", "labels"})
+    fs::remove (fs::path (output) / folder, ignored);  // only if empty
+}
+
+/** Steps I–III into the prepared output folder. */
+int
+runIntoOutput (const Options& options)
+{
   apps::ProgressBar bar (!options.quiet);
   apps::RunReport report;
   report.json ()["parameters"]["threads"] = options.threads;
@@ -442,6 +468,22 @@ run (const Options& options)
   if (!options.quiet)
     std::fprintf (stderr, "wrote %s\n", report_path.c_str ());
   return 0;
+}
+
+int
+run (const Options& options)
+{
+  const bool folder_was_there = std::filesystem::exists (options.output);
+  prepareOutput (options.output);
+  try
+  {
+    return runIntoOutput (options);
+  }
+  catch (...)
+  {
+    discardOutput (options.output, folder_was_there);
+    throw;
+  }
 }
 
 }  // namespace

@@ -243,7 +243,20 @@ TEST_F (KinematicEstimate, AMissingInputIsOneLineAndExitCodeTwoAndNoReport)
   EXPECT_EQ (run.exit_code, 2);
   EXPECT_EQ (lineCount (run.err), 1) << run.err;
   EXPECT_THAT (run.err, HasSubstr ("nowhere"));
-  EXPECT_FALSE (fs::exists (dir_ / "out" / "report.json"));
+  EXPECT_FALSE (fs::exists (dir_ / "out")) << "a failed run leaves no folder it made";
+}
+
+TEST_F (KinematicEstimate, AFailedRunKeepsAnExistingFolderAndWhatTheUserPutInIt)
+{
+  const fs::path out = dir_ / "mine";
+  fs::create_directories (out / "aligned");
+  io::writeTextFile ((out / "notes.txt").string (), "keep me\n");
+  io::writeTextFile ((out / "aligned" / "frame_0000.ply").string (), "an earlier run's frame\n");
+  const auto run = estimate ("--input " + (dir_ / "nowhere").string () + " --output " + out.string ());
+  EXPECT_EQ (run.exit_code, 2);
+  EXPECT_TRUE (fs::exists (out / "notes.txt"));
+  EXPECT_FALSE (fs::exists (out / "aligned"));
+  EXPECT_FALSE (fs::exists (out / "report.json"));
 }
 
 TEST_F (KinematicEstimate, ABadFrameIsNamedWithItsFileAndFrame)
@@ -271,7 +284,7 @@ TEST_F (KinematicEstimate, ABadFrameIsNamedWithItsFileAndFrame)
   EXPECT_THAT (run.err, HasSubstr ("frame_0005.ply"));
   EXPECT_THAT (run.err, HasSubstr ("frame 5"));
   EXPECT_THAT (run.err, HasSubstr ("vertex 3"));
-  EXPECT_FALSE (fs::exists (dir_ / "out" / "report.json"));
+  EXPECT_FALSE (fs::exists (dir_ / "out"));
 }
 
 TEST_F (KinematicEstimate, BadOptionsAreRejected)
