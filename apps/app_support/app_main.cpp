@@ -14,11 +14,16 @@ namespace apps {
 int
 runApp (CLI::App& app, int argc, char** argv, const std::function<int ()>& body)
 {
+  app.set_version_flag ("--version", std::string (app.get_name ()) + " (pcl_kinematics) " + PCL_KINEMATICS_VERSION);
   try
   {
     app.parse (argc, argv);
   }
   catch (const CLI::CallForHelp& e)
+  {
+    return app.exit (e);
+  }
+  catch (const CLI::CallForVersion& e)
   {
     return app.exit (e);
   }

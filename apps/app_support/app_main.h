@@ -13,7 +13,8 @@ namespace apps {
 constexpr int kExitBadInput = 2;
 
 /** \brief Parses the command line with \a app, then runs \a body, turning every error into one
-  * line `<name>: error: <reason>` on stderr and exit code 2 (CLI11's --help exits 0).
+  * line `<name>: error: <reason>` on stderr and exit code 2. Adds `--version`; it and CLI11's
+  * --help print and exit 0.
   */
 int
 runApp (CLI::App& app, int argc, char** argv, const std::function<int ()>& body);

@@ -304,6 +304,17 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
   EXPECT_EQ (estimate ("--help").exit_code, 0);
 }
 
+TEST_F (KinematicEstimate, EveryProgramTellsItsVersion)
+{
+  for (const char* program : {"kinematic_estimate", "kinematic_eval", "kinematic_synth", "kinematic_rig"})
+  {
+    const auto run = test::runApp (program, "--version", dir_);
+    EXPECT_EQ (run.exit_code, 0) << program;
+    EXPECT_THAT (run.out, testing::ContainsRegex (std::string ("^") + program + " \\(pcl_kinematics\\) [0-9]+\\.[0-9]+\\.[0-9]+"))
+        << program;
+  }
+}
+
 // A short real capture (10 frames of a time-varying human) whose joints bend only a few
 // degrees: the run still goes to the end, with the five extremities as tips, and says that its
 // joints could not be told from noise by their bend.
