@@ -645,8 +645,9 @@ main (int argc, char** argv)
       ->capture_default_str ()
       ->group (step3);
   app.add_option ("--min-articulation", options.cones.minimum_articulation,
-                  "Joints inside one limb whose bone angle varies by less than this over the sequence are removed "
-                  "and their bones joined, degrees (0: keep every joint; beyond the paper)")
+                  "Joints of two bones, inside one limb or in line with their neighbours, whose bone angle varies "
+                  "by less than this over the sequence are removed and their bones joined, degrees (0: keep every "
+                  "joint; beyond the paper)")
       ->check (CLI::Range (0.0, 179.0))
       ->capture_default_str ()
       ->group (step3);

@@ -324,18 +324,26 @@ TEST_F (KinematicEstimate, ShortRealCaptureRunsToTheEndWithFiveTips)
   const fs::path out = dir_ / "mitch";
   const auto run = estimate ("--input " + data_dir.string () + " --output " + out.string ());
   ASSERT_EQ (run.exit_code, 0) << run.err;
-  const Skeleton estimate = io::readSkeleton ((out / "skeleton.json").string ());
+  const Skeleton skeleton = io::readSkeleton ((out / "skeleton.json").string ());
   // The five extremities are tips: joints named after their leaf, with a parent and no child
   // (a root with one child, as rigs often have, is no tip). The tree may also end in a joint
   // that no leaf continues (doc/kinematics.md, "Real captures").
   int tips = 0;
-  for (int j = 0; j < estimate.jointCount (); ++j)
-    tips += estimate.joints[j].name.rfind ("leaf_", 0) == 0 && estimate.joints[j].parent >= 0 &&
-                    estimate.children (j).empty ()
+  for (int j = 0; j < skeleton.jointCount (); ++j)
+    tips += skeleton.joints[j].name.rfind ("leaf_", 0) == 0 && skeleton.joints[j].parent >= 0 &&
+                    skeleton.children (j).empty ()
                 ? 1
                 : 0;
   EXPECT_EQ (tips, 5);
-  EXPECT_GT (estimate.jointCount (), tips);
+  EXPECT_GT (skeleton.jointCount (), tips);
+
+  // Where nothing bends, a cut cannot be told from a joint by its bend: the straight-joint test
+  // removes nothing, as the stiff-joint test does (setMinimumArticulation).
+  const fs::path unfiltered = dir_ / "mitch_all";
+  ASSERT_EQ (estimate ("--input " + data_dir.string () + " --output " + unfiltered.string () + " --min-articulation 0")
+                 .exit_code,
+             0);
+  EXPECT_EQ (io::readSkeleton ((unfiltered / "skeleton.json").string ()).jointCount (), skeleton.jointCount ());
 }
 
 // The rigged cow of ../shared/data: its poses bend one joint each, so each joint bends in one

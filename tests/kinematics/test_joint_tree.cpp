@@ -155,15 +155,40 @@ TEST (JointTree, RemovesTheJointInTheMiddleOfARigidSegmentAndKeepsTheBendingOnes
   EXPECT_EQ (parent, (std::vector<int>{-1, 0, 1, 2, 3}));
 }
 
-TEST (JointTree, KeepsStraightJointsBetweenLimbsAndTheRootAndTips)
+TEST (JointTree, OffTheLimbsAStraightJointGoesWhenInLineAndStaysAtACorner)
 {
   const JointTracks tracks = bendingLeg (41, 40.0, 30.0);
   const std::vector<bool> is_tip{false, false, false, false, true};
+  // The mid-shin joint, in line with the knee and the ankle, goes wherever it lies: its
+  // neighbour on another limb (a joint where two cones meet), or on no limb at all (a leg
+  // whose leaf Step II lost).
+  for (const std::vector<int>& limb : {std::vector<int>{0, 0, 0, 1, 1}, std::vector<int>{0, 0, -1, 0, 0},
+                                       std::vector<int>{-1, -1, -1, -1, -1}})
+  {
+    std::vector<int> parent{-1, 0, 1, 2, 3};
+    EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 8.0), 1);
+    EXPECT_EQ (parent, (std::vector<int>{-1, 0, -2, 1, 3}));
+  }
+  // With min_mean_angle above 180, only joints inside one limb go.
   std::vector<int> parent{-1, 0, 1, 2, 3};
-  // The mid-shin joint's neighbour lies on another limb (a joint where two cones meet): kept.
-  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 1, 1}, is_tip, parent, 8.0), 0);
-  // On no limb at all (a joint of the cylinders alone): kept.
-  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, -1, 0, 0}, is_tip, parent, 8.0), 0);
+  EXPECT_EQ (removeStraightJoints (tracks, {0, 0, -1, 0, 0}, is_tip, parent, 8.0, 0.05, 181.0), 0);
+
+  // A corner that does not bend: a hip 0.15 to the side of the pelvis, the thigh hanging
+  // straight down from it and swinging by 3 degrees (the bone angle stays near 90). On no limb
+  // it is kept, where two parts meet; inside one limb it would go.
+  JointTracks corner (41);
+  for (std::size_t f = 0; f < corner.size (); ++f)
+  {
+    const double swing = 3.0 * M_PI / 180.0 * std::sin (0.3 * static_cast<double> (f));
+    const Eigen::Vector3d pelvis (0.0, 1.0, 0.0), hip (0.15, 1.0, 0.0);
+    corner[f] = {pelvis, hip, Eigen::Vector3d (hip + 0.45 * Eigen::Vector3d (0.0, -std::cos (swing), std::sin (swing)))};
+  }
+  EXPECT_NEAR (meanBoneAngle (corner, 1, 0, 2), 90.0, 0.1);
+  const std::vector<bool> leaf_tip{false, false, true};
+  std::vector<int> tree{-1, 0, 1};
+  EXPECT_EQ (removeStraightJoints (corner, {-1, -1, -1}, leaf_tip, tree, 8.0), 0);
+  EXPECT_EQ (removeStraightJoints (corner, {0, 0, 0}, leaf_tip, tree, 8.0), 1);
+
   // The root, however straight, stays: rooted at the mid-shin joint, nothing goes but the
   // knee if it is straight, and it is not.
   std::vector<int> rooted{1, 2, -1, 2, 3};

@@ -92,11 +92,13 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
   return parent;
 }
 
-double
-boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim)
+namespace {
+
+/** The angle at \a j between its bones to \a a and \a b, in degrees, in every frame where all
+  * three are known. */
+std::vector<double>
+boneAngles (const JointTracks& tracks, int j, int a, int b)
 {
-  if (!(trim >= 0.0 && trim < 0.5))
-    throw KinematicsException ("boneAngleRange: the trimmed fraction must be in [0, 0.5), got " + std::to_string (trim));
   std::vector<double> angles;
   for (const auto& frame : tracks)
     if (frame[j] && frame[a] && frame[b])
@@ -105,14 +107,34 @@ boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim)
       const Eigen::Vector3d v = *frame[b] - *frame[j];
       angles.push_back (std::atan2 (u.cross (v).norm (), u.dot (v)) * 180.0 / M_PI);
     }
+  return angles;
+}
+
+}  // namespace
+
+double
+boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim)
+{
+  if (!(trim >= 0.0 && trim < 0.5))
+    throw KinematicsException ("boneAngleRange: the trimmed fraction must be in [0, 0.5), got " + std::to_string (trim));
+  const std::vector<double> angles = boneAngles (tracks, j, a, b);
   if (angles.size () < 2)
     return std::numeric_limits<double>::infinity ();
   return percentile (angles, 1.0 - trim) - percentile (angles, trim);
 }
 
+double
+meanBoneAngle (const JointTracks& tracks, int j, int a, int b)
+{
+  const std::vector<double> angles = boneAngles (tracks, j, a, b);
+  if (angles.empty ())
+    return std::numeric_limits<double>::quiet_NaN ();
+  return std::accumulate (angles.begin (), angles.end (), 0.0) / static_cast<double> (angles.size ());
+}
+
 int
 removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
-                      std::vector<int>& parent, double min_range, double trim)
+                      std::vector<int>& parent, double min_range, double trim, double min_mean_angle)
 {
   const int count = static_cast<int> (parent.size ());
   if (static_cast<int> (limb.size ()) != count || static_cast<int> (is_tip.size ()) != count)
@@ -133,13 +155,17 @@ removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, c
     double smallest = min_range;
     for (int j = 0; j < count; ++j)
     {
-      if (is_tip[j] || parent[j] < 0 || neighbours[j].size () != 2 || limb[j] < 0)
+      if (is_tip[j] || parent[j] < 0 || neighbours[j].size () != 2)
         continue;
       const int a = neighbours[j][0], b = neighbours[j][1];
       // A neighbour off every limb is on the trunk: a cut between a limb's first joint and the
       // trunk (mid-thigh, between knee and hip) is as much inside one segment.
       const auto sameSegment = [&] (int k) { return limb[k] == limb[j] || limb[k] < 0; };
-      if (!sameSegment (a) || !sameSegment (b))
+      const bool in_one_limb = limb[j] >= 0 && sameSegment (a) && sameSegment (b);
+      // Elsewhere (a limb that Step II lost the leaf of, a joint where two cones meet) only one
+      // whose bones stay in line: where a chain turns a corner (a hip off the pelvis, an arm's
+      // base off an octopus' body) a joint that hardly bends is still where the parts meet.
+      if (!in_one_limb && !(meanBoneAngle (tracks, j, a, b) >= min_mean_angle))
         continue;
       const double range = boneAngleRange (tracks, j, a, b, trim);
       if (range < smallest)

@@ -820,10 +820,15 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   const int root = chooseRoot (tracks, structure.is_tip, surface_centroids);
   std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root);
 
-  // Beyond the paper: a limb joint whose neighbours stay in line is a cut inside one segment.
+  // Beyond the paper: a joint that hardly bends, inside one limb or in line with its neighbours,
+  // is a cut inside one segment. Not where nothing bends (a capture of someone standing still):
+  // there, as with the stiff joints, a cut cannot be told from a joint by its bend.
+  const bool nothing_bends = std::all_of (partials.begin (), partials.end (),
+                                          [] (const PartialStructure& partial) { return partial.all_stiff; });
   std::vector<int> limb (global.size ());
   std::transform (global.begin (), global.end (), limb.begin (), [] (const GlobalJoint& g) { return g.track; });
-  if (removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_, angleRangeTrim (intervals_)) > 0)
+  if (!nothing_bends
+      && removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_, angleRangeTrim (intervals_)) > 0)
     dropRemovedJoints (parent, tracks, structure);
 
   auto measured = std::make_shared<Skeleton> ();

@@ -43,13 +43,22 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
 double
 boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim = 0.05);
 
+/** \brief The mean over the frames of the angle at joint \a j between its bones to \a a and
+  * \a b, in degrees (180: in line); NaN when they are never known together.
+  */
+double
+meanBoneAngle (const JointTracks& tracks, int j, int a, int b);
+
 /** \brief Removes from a tree the joints that do not articulate, beyond the paper: an interior
-  * joint of one limb (it carries a \a limb number >= 0, and each of its two tree neighbours the
-  * same number or -1, the trunk's) whose boneAngleRange () is below \a min_range degrees. Its
-  * two neighbours stay in line, so it is the middle of one rigid segment (a non-rigid area that
-  * the noise of Step II's alignment put there), and its bones become one. The straightest such
-  * joint goes first and the others are tested again on the contracted tree. Tips, the root and
-  * branch points are never removed.
+  * joint whose boneAngleRange () is below \a min_range degrees and that is either inside one
+  * limb (it carries a \a limb number >= 0, and each of its two tree neighbours the same number
+  * or -1, the trunk's) or, wherever it lies, in line with its neighbours (meanBoneAngle () at
+  * least \a min_mean_angle). Such a joint is the middle of one rigid segment (a non-rigid area
+  * that the noise of Step II's alignment put there), and its bones become one. A joint off the
+  * limbs at a corner of the tree (a hip off the pelvis, an arm's base off an octopus' body) is
+  * kept however little it bends: it is where two parts meet. The straightest joint goes first
+  * and the others are tested again on the contracted tree. Tips, the root and branch points
+  * are never removed.
   * \param[in] tracks joint positions per frame
   * \param[in] limb per joint, the limb (cone track) it lies on, or -1
   * \param[in] is_tip per joint, whether it is a tip (never removed)
@@ -57,11 +66,12 @@ boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim = 0.
   *                and it gets parent -2
   * \param[in] min_range degrees; 0 removes nothing
   * \param[in] trim the quantiles of boneAngleRange ()
+  * \param[in] min_mean_angle degrees; above 180 only joints inside one limb go
   * \return the number of joints removed
   */
 int
 removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
-                      std::vector<int>& parent, double min_range, double trim = 0.05);
+                      std::vector<int>& parent, double min_range, double trim = 0.05, double min_mean_angle = 150.0);
 
 }  // namespace kinematics
 }  // namespace pcl

@@ -143,13 +143,15 @@ public:
   double
   getMinimumBend () const { return minimum_bend_; }
 
-  /** \brief A joint inside one limb whose bone angle varies by less than this over the
-    * sequence is removed from the tree and its bones become one (removeStraightJoints (),
-    * degrees; default 8: EVALUATION.md's 10 degrees of a joint that bends, read on the 5th to
-    * 95th percentile, or on the whole range where no interval was deformed by Step II; 0: keep
-    * every joint). Beyond the paper: a mid-segment non-rigid area left
-    * by alignment noise can pass setMinimumBend () against a neighbouring area that reaches
-    * across the real joint, yet the joints on either side of it stay in line.
+  /** \brief A joint of two bones, inside one limb or in line with its neighbours, whose bone
+    * angle varies by less than this over the sequence is removed from the tree and its bones
+    * become one (removeStraightJoints (), degrees; default 8: EVALUATION.md's 10 degrees of a
+    * joint that bends, read on the 5th to 95th percentile, or on the whole range where no
+    * interval was deformed by Step II; 0: keep every joint). Nothing is removed where every
+    * joint of every interval is stiff (setMinimumBend ()): there a cut cannot be told from a
+    * joint by its bend. Beyond the paper: a mid-segment non-rigid area left by alignment noise
+    * can pass setMinimumBend () against a neighbouring area that reaches across the real joint,
+    * yet the joints on either side of it stay in line.
     */
   void
   setMinimumArticulation (double degrees) { minimum_articulation_ = degrees; }
