@@ -399,7 +399,10 @@ runAlignmentAndKinematics (const MeshSequence::ConstPtr& sequence, const std::ve
                               report.json ()["input"].get<std::string> (), options.output, report);
 }
 
-/** The files in \a output that a run writes: its reports and its frames in aligned/ and labels/. */
+/** The sub-folders of the output that hold a run's frames: Step II's meshes and the labels. */
+constexpr std::array<const char*, 2> kResultFolders{"aligned", "labels"};
+
+/** The files in \a output that a run writes: its reports and its frames in kResultFolders. */
 std::vector<std::filesystem::path>
 resultFiles (const std::string& output)
 {
@@ -407,7 +410,7 @@ resultFiles (const std::string& output)
   std::vector<fs::path> files{fs::path (output) / "report.json", fs::path (output) / "skeleton.json",
                               fs::path (output) / "measured_skeleton.json"};
   const std::regex result_name ("(frame_[0-9]+|interval_[0-9]+)\\.ply");
-  for (const char* folder : {"aligned", "labels"})
+  for (const char* folder : kResultFolders)
     if (fs::is_directory (fs::path (output) / folder))
       for (const auto& entry : fs::directory_iterator (fs::path (output) / folder))
         if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), result_name))
@@ -442,7 +445,7 @@ discardOutput (const std::string& output, bool folder_was_there)
   }
   for (const fs::path& path : resultFiles (output))
     fs::remove (path, ignored);
-  for (const char* folder : {"aligned", "labels"})
+  for (const char* folder : kResultFolders)
     fs::remove (fs::path (output) / folder, ignored);  // only if empty
 }
 

@@ -110,26 +110,44 @@ boneAngles (const JointTracks& tracks, int j, int a, int b)
   return angles;
 }
 
-}  // namespace
-
+/** boneAngleRange () of the angles themselves. */
 double
-boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim)
+trimmedRange (const std::vector<double>& angles, double trim)
 {
-  if (!(trim >= 0.0 && trim < 0.5))
-    throw KinematicsException ("boneAngleRange: the trimmed fraction must be in [0, 0.5), got " + std::to_string (trim));
-  const std::vector<double> angles = boneAngles (tracks, j, a, b);
   if (angles.size () < 2)
     return std::numeric_limits<double>::infinity ();
   return percentile (angles, 1.0 - trim) - percentile (angles, trim);
 }
 
+/** meanBoneAngle () of the angles themselves. */
 double
-meanBoneAngle (const JointTracks& tracks, int j, int a, int b)
+mean (const std::vector<double>& angles)
 {
-  const std::vector<double> angles = boneAngles (tracks, j, a, b);
   if (angles.empty ())
     return std::numeric_limits<double>::quiet_NaN ();
   return std::accumulate (angles.begin (), angles.end (), 0.0) / static_cast<double> (angles.size ());
+}
+
+void
+checkTrim (double trim)
+{
+  if (!(trim >= 0.0 && trim < 0.5))
+    throw KinematicsException ("bone angle range: the trimmed fraction must be in [0, 0.5), got " + std::to_string (trim));
+}
+
+}  // namespace
+
+double
+boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim)
+{
+  checkTrim (trim);
+  return trimmedRange (boneAngles (tracks, j, a, b), trim);
+}
+
+double
+meanBoneAngle (const JointTracks& tracks, int j, int a, int b)
+{
+  return mean (boneAngles (tracks, j, a, b));
 }
 
 int
@@ -141,6 +159,7 @@ removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, c
     throw KinematicsException ("removeStraightJoints: " + std::to_string (count) + " joints, but "
                                + std::to_string (limb.size ()) + " limb numbers and " + std::to_string (is_tip.size ())
                                + " tip flags");
+  checkTrim (trim);
   int removed = 0;
   while (true)
   {
@@ -165,9 +184,10 @@ removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, c
       // Elsewhere (a limb that Step II lost the leaf of, a joint where two cones meet) only one
       // whose bones stay in line: where a chain turns a corner (a hip off the pelvis, an arm's
       // base off an octopus' body) a joint that hardly bends is still where the parts meet.
-      if (!in_one_limb && !(meanBoneAngle (tracks, j, a, b) >= min_mean_angle))
+      const std::vector<double> angles = boneAngles (tracks, j, a, b);
+      if (!in_one_limb && !(mean (angles) >= min_mean_angle))
         continue;
-      const double range = boneAngleRange (tracks, j, a, b, trim);
+      const double range = trimmedRange (angles, trim);
       if (range < smallest)
       {
         smallest = range;
