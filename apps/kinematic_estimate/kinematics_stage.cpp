@@ -200,6 +200,7 @@ estimateStructure (const std::vector<AlignedInterval>& aligned, const Kinematics
   KinematicEstimator estimator;
   estimator.setConeEstimator (configureCones (options));
   estimator.setMinimumBend (options.minimum_bend);
+  estimator.setCoincidentJointDistance (options.coincident_joint_distance);
   estimator.setMinimumArticulation (options.minimum_articulation);
   estimator.setSplitTwoPartAreas (options.split_areas);
   estimator.setFitPartsToInput (options.fit_parts_to_input);
@@ -217,6 +218,7 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
                     RunReport& report)
 {
   report.json ()["parameters"]["skeleton"] = {{"minimum_bend", options.minimum_bend},
+                                              {"coincident_joint_distance", options.coincident_joint_distance},
                                               {"minimum_articulation", options.minimum_articulation},
                                               {"split_areas", options.split_areas},
                                               {"fit_parts_to_input", options.fit_parts_to_input},

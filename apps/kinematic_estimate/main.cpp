@@ -647,6 +647,13 @@ main (int argc, char** argv)
       ->check (CLI::Range (0.0, 179.0))
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--coincident-joints", options.cones.coincident_joint_distance,
+                  "Two joints of one interval closer than this on average are one joint, at the mean of the two "
+                  "(fraction of the bounding-box diagonal; 0: off, as the paper; beyond the paper: overlapping cones "
+                  "measure one joint twice; 0.035 raises precision at a slightly higher joint error)")
+      ->check (CLI::Range (0.0, 1.0))
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--min-articulation", options.cones.minimum_articulation,
                   "Joints of two bones, inside one limb or in line with their neighbours, whose bone angle varies "
                   "by less than this over the sequence are removed and their bones joined, degrees (0: keep every "

@@ -195,3 +195,39 @@ TEST (JointTree, OffTheLimbsAStraightJointGoesWhenInLineAndStaysAtACorner)
   EXPECT_EQ (removeStraightJoints (tracks, {0, 0, 0, 0, 0}, is_tip, rooted, 8.0), 0);
   EXPECT_THROW (removeStraightJoints (tracks, {0, 0}, is_tip, parent, 8.0), KinematicsException);
 }
+
+TEST (JointTree, CoincidentJointsPairTheNearestFirstAndEachJointOnce)
+{
+  // Along a swinging arm (metres): a shoulder, an elbow measured twice (1 cm apart, and 1.2 cm
+  // where one is off to the side), and a wrist 3 cm past the second elbow, measured twice
+  // 0.9 cm apart.
+  JointTracks tracks (30);
+  for (std::size_t f = 0; f < tracks.size (); ++f)
+  {
+    const double swing = 0.5 * std::sin (0.2 * static_cast<double> (f));
+    const Eigen::Vector3d along (std::cos (swing), std::sin (swing), 0.0);
+    const Eigen::Vector3d shoulder (0.0, 1.4, 0.0);
+    tracks[f] = {shoulder, shoulder + 0.30 * along, shoulder + 0.31 * along, shoulder + 0.34 * along,
+                 shoulder + 0.349 * along};
+    if (f % 3 == 0)
+      tracks[f][1].reset ();  // unknown frames do not count
+    if (f % 3 == 1)
+      tracks[f][2] = *tracks[f][2] + Eigen::Vector3d (0.0, 0.0, 0.006);
+  }
+  EXPECT_NEAR (meanJointDistance (tracks, 0, 3), 0.34, 1e-12);
+  EXPECT_NEAR (meanJointDistance (tracks, 1, 2), 0.5 * (0.01 + std::hypot (0.01, 0.006)), 1e-12);
+
+  // Within 3.5 cm: the two wrists (0.9 cm), then the two elbows (1.1 cm). The second elbow is
+  // within 3 cm of the first wrist too, but each joint pairs once, with its nearest.
+  using Pairs = std::vector<std::pair<int, int>>;
+  EXPECT_EQ (coincidentJoints (tracks, 0.035), (Pairs{{3, 4}, {1, 2}}));
+  EXPECT_EQ (coincidentJoints (tracks, 0.0105), (Pairs{{3, 4}}));
+  EXPECT_TRUE (coincidentJoints (tracks, 0.008).empty ());
+
+  // Joints never known together (two intervals' joints) pair with nothing.
+  JointTracks apart (4, std::vector<Skeleton::Position> (2));
+  apart[0][0] = apart[1][0] = Eigen::Vector3d::Zero ();
+  apart[2][1] = apart[3][1] = Eigen::Vector3d::Zero ();
+  EXPECT_TRUE (std::isinf (meanJointDistance (apart, 0, 1)));
+  EXPECT_TRUE (coincidentJoints (apart, 1.0).empty ());
+}

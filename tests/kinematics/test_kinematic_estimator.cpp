@@ -217,6 +217,32 @@ TEST (KinematicEstimator, JointsThatBendLessThanTheMinimumAreDropped)
   EXPECT_THROW (structureWith (-1.0), KinematicsException);
 }
 
+// Overlapping cones measure one joint twice: within the coincident distance the two are one
+// joint, so there are fewer joints, the same tips, every area still naming a joint of the
+// tree, and no lower precision. Seed 451 was not used to choose the distance.
+TEST (KinematicEstimator, CoincidentJointsBecomeOne)
+{
+  const Scenario s = makeScenario ("human", 451, 0.0, 32);
+  const auto structureWith = [&] (double distance) {
+    return estimateStructure ({s.interval}, [&] (KinematicEstimator& e) { e.setCoincidentJointDistance (distance); });
+  };
+  const KinematicStructure apart = structureWith (0.0);
+  const KinematicStructure merged = structureWith (0.035);
+  EXPECT_LT (interiorJointCount (merged), interiorJointCount (apart));
+  EXPECT_EQ (std::count (merged.is_tip.begin (), merged.is_tip.end (), true),
+             std::count (apart.is_tip.begin (), apart.is_tip.end (), true));
+  EXPECT_NO_THROW (merged.skeleton.validate ());
+  for (const SurfaceArea& area : merged.segmentations.front ().areas)
+    EXPECT_LT (area.joint, static_cast<int> (merged.skeleton.joints.size ()));
+  const auto precision = [&] (const KinematicStructure& structure) {
+    return evaluation::evaluateSkeleton (structure.skeleton, s.sequence.ground_truth,
+                                         *s.sequence.ground_truth.bbox_diagonal)
+        .precision;
+  };
+  EXPECT_GE (precision (merged), precision (apart));
+  EXPECT_THROW (structureWith (-0.01), KinematicsException);
+}
+
 /** Frames [begin, end] of \a whole as an interval of their own, referenced at its middle. */
 AlignedInterval::Ptr
 subInterval (const AlignedInterval& whole, int begin, int end)

@@ -36,6 +36,41 @@ lengthVariation (const JointTracks& tracks, int a, int b)
   return std::sqrt (variance / lengths.size ()) / mean;
 }
 
+double
+meanJointDistance (const JointTracks& tracks, int a, int b)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (const auto& frame : tracks)
+    if (frame[a] && frame[b])
+    {
+      sum += (*frame[a] - *frame[b]).norm ();
+      ++count;
+    }
+  return count > 0 ? sum / count : std::numeric_limits<double>::infinity ();
+}
+
+std::vector<std::pair<int, int>>
+coincidentJoints (const JointTracks& tracks, double radius)
+{
+  const int count = tracks.empty () ? 0 : static_cast<int> (tracks.front ().size ());
+  std::vector<std::pair<double, std::pair<int, int>>> near;
+  for (int a = 0; a < count; ++a)
+    for (int b = a + 1; b < count; ++b)
+      if (const double d = meanJointDistance (tracks, a, b); d < radius)
+        near.push_back ({d, {a, b}});
+  std::sort (near.begin (), near.end ());
+  std::vector<bool> paired (static_cast<std::size_t> (count), false);
+  std::vector<std::pair<int, int>> pairs;
+  for (const auto& [distance, pair] : near)
+    if (!paired[pair.first] && !paired[pair.second])
+    {
+      paired[pair.first] = paired[pair.second] = true;
+      pairs.push_back (pair);
+    }
+  return pairs;
+}
+
 std::vector<int>
 spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int, int>>& candidates,
                                const JointTracks& tracks, int root)

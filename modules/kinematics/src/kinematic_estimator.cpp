@@ -285,13 +285,64 @@ removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joi
     }
 }
 
+/** Unites the joints of \a partial that coincidentJoints () pairs within \a radius: each pair
+  * becomes one joint at the mean of the two positions (two measurements of one joint; keeping
+  * either one instead raised the joint error), with both areas, the larger area's cone place
+  * and the larger bend. The bones of the one removed pass to the other. */
+void
+mergeCoincidentJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
+                       std::vector<SurfaceArea>& areas, double radius)
+{
+  const int count = static_cast<int> (partial.joints.size ());
+  const int frame_count = count > 0 ? static_cast<int> (partial.joints.front ().positions.size ()) : 0;
+  JointTracks tracks (static_cast<std::size_t> (frame_count), std::vector<Skeleton::Position> (static_cast<std::size_t> (count)));
+  for (int j = 0; j < count; ++j)
+    for (int f = 0; f < frame_count; ++f)
+      tracks[f][j] = partial.joints[j].positions[f];
+  const std::vector<std::pair<int, int>> pairs = coincidentJoints (tracks, radius);
+  if (pairs.empty ())
+    return;
+  std::vector<bool> drop (static_cast<std::size_t> (count), false);
+  std::vector<int> merged_into (static_cast<std::size_t> (count));
+  std::iota (merged_into.begin (), merged_into.end (), 0);
+  for (auto [keep, gone] : pairs)
+  {
+    if (joint_vertices[gone].size () > joint_vertices[keep].size ())
+      std::swap (keep, gone);
+    LocalJoint& kept = partial.joints[keep];
+    const LocalJoint& other = partial.joints[gone];
+    for (int f = 0; f < frame_count; ++f)
+      kept.positions[f] = 0.5 * (kept.positions[f] + other.positions[f]);
+    if (kept.track < 0)
+    {
+      kept.track = other.track;
+      kept.along_cone = other.along_cone;
+    }
+    kept.bend = std::max (kept.bend, other.bend);
+    joint_vertices[keep].insert (joint_vertices[keep].end (), joint_vertices[gone].begin (), joint_vertices[gone].end ());
+    // Contracting the bone between the two hands the removed joint's bones to the kept one.
+    partial.bones.emplace_back (std::min (keep, gone), std::max (keep, gone));
+    drop[gone] = true;
+    merged_into[gone] = keep;
+  }
+  const std::vector<int> renumbered = contractJoints (partial, drop);
+  std::vector<std::vector<int>> kept_vertices;
+  for (int j = 0; j < count; ++j)
+    if (!drop[j])
+      kept_vertices.push_back (std::move (joint_vertices[j]));
+  joint_vertices = std::move (kept_vertices);
+  for (SurfaceArea& area : areas)
+    if (area.joint >= 0)
+      area.joint = renumbered[merged_into[area.joint]];
+}
+
 /** Section 6.3.1 on one interval: a joint per non-rigid area (areas of overlapping cones that
   * mostly coincide are one joint), a candidate bone between joints whose areas touch each other
   * or one rigid part (rigid areas that touch are one part), and a tip per cone whose leaf bone
   * goes to the joint geodesically nearest to the leaf (section 6.3.2's last step). */
 PartialStructure
 partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation,
-                  const IntervalCones& cones, double min_bend, bool fit_to_input)
+                  const IntervalCones& cones, double min_bend, double coincident_distance, bool fit_to_input)
 {
   const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
@@ -415,6 +466,7 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
   placeOnCones (cones, areas, interval.referenceMesh ().vertexCount (), partial);
 
   removeStiffJoints (partial, joint_vertices, areas, min_bend);
+  mergeCoincidentJoints (partial, joint_vertices, areas, coincident_distance * reference.boundingBoxDiagonal ());
 
   // Tips and their leaf bones.
   if (partial.joints.empty ())
@@ -563,21 +615,6 @@ dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vect
   return true;
 }
 
-/** Mean distance between joints \a a and \a b over the frames where both are known. */
-double
-meanDistance (const JointTracks& tracks, int a, int b)
-{
-  double sum = 0.0;
-  int count = 0;
-  for (const auto& frame : tracks)
-    if (frame[a] && frame[b])
-    {
-      sum += (*frame[a] - *frame[b]).norm ();
-      ++count;
-    }
-  return count > 0 ? sum / count : std::numeric_limits<double>::infinity ();
-}
-
 /** Where the candidate bones leave the joints in several groups (a body part whose joints no
   * rigid area links to the rest), the nearest pair of joints of two groups is linked, until one
   * group is left, so that the minimum spanning tree spans every joint. Tips are never linked
@@ -598,7 +635,7 @@ bridgeGroups (const JointTracks& tracks, const std::vector<bool>& is_tip,
       for (int b = a + 1; b < count; ++b)
         if (!is_tip[a] && !is_tip[b] && groups.find (a) != groups.find (b))
         {
-          const double d = meanDistance (tracks, a, b);
+          const double d = meanJointDistance (tracks, a, b);
           if (d < best)
           {
             best = d;
@@ -725,6 +762,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     throw KinematicsException ("kinematic structure: the overlap fraction must be in [0, 1]");
   if (!(joint_match_distance_ >= 0.0) || !std::isfinite (joint_match_distance_))
     throw KinematicsException ("kinematic structure: the joint match distance must be non-negative");
+  if (!(coincident_joint_distance_ >= 0.0) || !std::isfinite (coincident_joint_distance_))
+    throw KinematicsException ("kinematic structure: the coincident joint distance must be non-negative");
   if (!(minimum_articulation_ >= 0.0 && minimum_articulation_ < 180.0))
     throw KinematicsException ("kinematic structure: the minimum articulation must be in [0, 180) degrees");
   if (minimum_intervals_seen_ < 1)
@@ -763,7 +802,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     if (split_two_part_areas_)
       splitTwoPartAreas (interval, structure.segmentations.back (), split_settings);
     partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i], min_bend,
-                                          fit_parts_to_input_));
+                                          coincident_joint_distance_, fit_parts_to_input_));
     const std::string name =
         "interval [" + std::to_string (interval.interval.begin) + ", " + std::to_string (interval.interval.end) + "]";
     if (partials.back ().joints.empty ())
@@ -837,7 +876,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     measured->joints.push_back ({j, structure.is_tip[j] ? "leaf_" + std::to_string (tips++) : "joint_" + std::to_string (joints++), parent[j]});
   for (int j = 0; j < static_cast<int> (parent.size ()); ++j)
     if (parent[j] >= 0)
-      measured->bones.push_back ({parent[j], j, meanDistance (tracks, parent[j], j)});
+      measured->bones.push_back ({parent[j], j, meanJointDistance (tracks, parent[j], j)});
   measured->positions = tracks;
   for (const AlignedInterval::ConstPtr& interval : intervals_)
     measured->intervals.push_back (interval->interval);

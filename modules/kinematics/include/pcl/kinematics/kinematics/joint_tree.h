@@ -18,6 +18,22 @@ using JointTracks = std::vector<std::vector<Skeleton::Position>>;
 double
 lengthVariation (const JointTracks& tracks, int a, int b);
 
+/** \brief Mean distance between joints \a a and \a b over the frames where both are known;
+  * infinite when they never are.
+  */
+double
+meanJointDistance (const JointTracks& tracks, int a, int b);
+
+/** \brief The pairs of joints that are one joint measured twice, beyond the paper: mean
+  * distance (meanJointDistance ()) below \a radius. Overlapping cones cut one joint into two
+  * non-rigid areas a little apart, which share too few vertices to be united as areas.
+  * Nearest pairs first, each joint in at most one pair, so that a chain of joints each near
+  * the next (a short segment's two ends) is not collapsed into one.
+  * \return the pairs (a < b), nearest first
+  */
+std::vector<std::pair<int, int>>
+coincidentJoints (const JointTracks& tracks, double radius);
+
 /** \brief Section 6.3.2: the redundant bones at branch points removed by a minimum spanning
   * tree of the candidate bones, each weighted by lengthVariation () — a real bone keeps its
   * length, a shortcut between two limbs does not.

@@ -53,6 +53,9 @@ public:
   /** \brief Default distance within which joints of contiguous intervals are the same joint,
     * as a fraction of the bounding-box diagonal (EVALUATION.md's matching radius). */
   static constexpr double kDefaultJointMatchDistance = 0.05;
+  /** \brief Default distance within which two joints of one interval are one joint: 0, off
+    * (setCoincidentJointDistance ()). */
+  static constexpr double kDefaultCoincidentJointDistance = 0.0;
   /** \brief Default fraction of a cone's rigid area inside other cones that makes it an
     * overlap (section 6.2.1). */
   static constexpr double kDefaultOverlapFraction = 0.2;
@@ -127,6 +130,21 @@ public:
   /** \brief The joint match distance (fraction of the diagonal). */
   double
   getJointMatchDistance () const { return joint_match_distance_; }
+
+  /** \brief Two joints of one interval whose positions stay within this distance of each
+    * other on average are one joint, at the mean of the two (fraction of the bounding-box
+    * diagonal; default 0: off, as the paper). Beyond the paper: where cones overlap, one joint
+    * gets a non-rigid area in each, a little apart, and the tree then has it twice. At 0.035
+    * (half the smallest distance between two bending joints of the generated bodies) precision
+    * rises and the mean joint error rises a little (doc/kinematics.md has the figures); keep it
+    * below half the distance between the body's closest joints.
+    */
+  void
+  setCoincidentJointDistance (double fraction) { coincident_joint_distance_ = fraction; }
+
+  /** \brief The coincident joint distance (fraction of the diagonal). */
+  double
+  getCoincidentJointDistance () const { return coincident_joint_distance_; }
 
   /** \brief A joint whose neighbouring rigid areas turn against each other by less than this
     * over an interval (degrees; the 90th percentile over its frames after Step II, the largest
@@ -233,6 +251,7 @@ private:
   BoneLengthOptimizer bones_;
   double overlap_fraction_ = kDefaultOverlapFraction;
   double joint_match_distance_ = kDefaultJointMatchDistance;
+  double coincident_joint_distance_ = kDefaultCoincidentJointDistance;
   double minimum_bend_ = kDefaultMinimumBend;
   double minimum_articulation_ = kDefaultMinimumArticulation;
   int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
