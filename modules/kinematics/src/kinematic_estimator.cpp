@@ -293,6 +293,8 @@ void
 mergeCoincidentJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
                        std::vector<SurfaceArea>& areas, double radius)
 {
+  if (radius <= 0.0)
+    return;
   const int count = static_cast<int> (partial.joints.size ());
   const int frame_count = count > 0 ? static_cast<int> (partial.joints.front ().positions.size ()) : 0;
   JointTracks tracks (static_cast<std::size_t> (frame_count), std::vector<Skeleton::Position> (static_cast<std::size_t> (count)));
