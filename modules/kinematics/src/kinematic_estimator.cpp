@@ -288,7 +288,7 @@ removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joi
 /** Unites the joints of \a partial that coincidentJoints () pairs within \a radius: each pair
   * becomes one joint at the mean of the two positions (two measurements of one joint; keeping
   * either one instead raised the joint error), with both areas, the larger area's cone place
-  * and the larger bend. The bones of the one removed pass to the other. */
+  * and, where only one has a pivot, its bend. The bones of the one removed pass to the other. */
 void
 mergeCoincidentJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
                        std::vector<SurfaceArea>& areas, double radius)
@@ -320,7 +320,8 @@ mergeCoincidentJoints (PartialStructure& partial, std::vector<std::vector<int>>&
       kept.track = other.track;
       kept.along_cone = other.along_cone;
     }
-    kept.bend = std::max (kept.bend, other.bend);
+    if (std::isinf (kept.bend))
+      kept.bend = other.bend;
     joint_vertices[keep].insert (joint_vertices[keep].end (), joint_vertices[gone].begin (), joint_vertices[gone].end ());
     // Contracting the bone between the two hands the removed joint's bones to the kept one.
     partial.bones.emplace_back (std::min (keep, gone), std::max (keep, gone));
