@@ -255,6 +255,25 @@ contractJoints (PartialStructure& partial, const std::vector<bool>& drop)
   return renumbered;
 }
 
+/** Removes the joints of \a partial marked in \a drop (contractJoints ()) with their vertex
+  * lists in \a joint_vertices, and renumbers the joints of \a areas: an area of joint j names
+  * the new number of \a successor[j] afterwards (j itself for a kept joint; a dropped joint
+  * that is its own successor leaves its areas naming no joint). */
+void
+removeJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
+              std::vector<SurfaceArea>& areas, const std::vector<bool>& drop, const std::vector<int>& successor)
+{
+  const std::vector<int> renumbered = contractJoints (partial, drop);
+  std::vector<std::vector<int>> kept_vertices;
+  for (std::size_t j = 0; j < drop.size (); ++j)
+    if (!drop[j])
+      kept_vertices.push_back (std::move (joint_vertices[j]));
+  joint_vertices = std::move (kept_vertices);
+  for (SurfaceArea& area : areas)
+    if (area.joint >= 0)
+      area.joint = renumbered[successor[area.joint]];
+}
+
 /** Removes the joints of \a partial whose neighbouring rigid areas turn against each other by
   * less than \a min_bend over the interval: such a non-rigid area is noise in the merge-error
   * (a rigid segment does not bend), so its areas become rigid and its bones are contracted.
@@ -270,19 +289,12 @@ removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joi
   partial.all_stiff = !stiff.empty () && std::all_of (stiff.begin (), stiff.end (), [] (bool b) { return b; });
   if (partial.all_stiff)
     return;
-  const std::vector<int> renumbered = contractJoints (partial, stiff);
-  std::vector<std::vector<int>> kept_vertices;
-  for (std::size_t j = 0; j < stiff.size (); ++j)
-    if (!stiff[j])
-      kept_vertices.push_back (std::move (joint_vertices[j]));
-  joint_vertices = std::move (kept_vertices);
   for (SurfaceArea& area : areas)
-    if (area.joint >= 0)
-    {
-      if (stiff[area.joint])
-        area.kind = AreaKind::Rigid;
-      area.joint = renumbered[area.joint];
-    }
+    if (area.joint >= 0 && stiff[area.joint])
+      area.kind = AreaKind::Rigid;
+  std::vector<int> no_successor (stiff.size ());
+  std::iota (no_successor.begin (), no_successor.end (), 0);
+  removeJoints (partial, joint_vertices, areas, stiff, no_successor);
 }
 
 /** Unites the joints of \a partial that coincidentJoints () pairs within \a radius: each pair
@@ -328,15 +340,7 @@ mergeCoincidentJoints (PartialStructure& partial, std::vector<std::vector<int>>&
     drop[gone] = true;
     merged_into[gone] = keep;
   }
-  const std::vector<int> renumbered = contractJoints (partial, drop);
-  std::vector<std::vector<int>> kept_vertices;
-  for (int j = 0; j < count; ++j)
-    if (!drop[j])
-      kept_vertices.push_back (std::move (joint_vertices[j]));
-  joint_vertices = std::move (kept_vertices);
-  for (SurfaceArea& area : areas)
-    if (area.joint >= 0)
-      area.joint = renumbered[merged_into[area.joint]];
+  removeJoints (partial, joint_vertices, areas, drop, merged_into);
 }
 
 /** Section 6.3.1 on one interval: a joint per non-rigid area (areas of overlapping cones that
