@@ -203,6 +203,7 @@ estimateStructure (const std::vector<AlignedInterval>& aligned, const Kinematics
   estimator.setCoincidentJointDistance (options.coincident_joint_distance);
   estimator.setMinimumArticulation (options.minimum_articulation);
   estimator.setSplitTwoPartAreas (options.split_areas);
+  estimator.setSplitJointAreas (options.split_joint_areas);
   estimator.setFitPartsToInput (options.fit_parts_to_input);
   estimator.setMinimumIntervalsSeen (options.minimum_intervals);
   estimator.setInputIntervals (aligned);
@@ -221,6 +222,7 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
                                               {"coincident_joint_distance", options.coincident_joint_distance},
                                               {"minimum_articulation", options.minimum_articulation},
                                               {"split_areas", options.split_areas},
+                                              {"split_joint_areas", options.split_joint_areas},
                                               {"fit_parts_to_input", options.fit_parts_to_input},
                                               {"minimum_intervals", options.minimum_intervals}};
   std::vector<std::vector<int>> labels;

@@ -45,6 +45,8 @@ struct KinematicsStageOptions
   double minimum_articulation = KinematicEstimator::kDefaultMinimumArticulation;
   /** \brief Whether rigid areas that two motions explain far better than one are split. */
   bool split_areas = true;
+  /** \brief Whether non-rigid areas that hold two joints are split. */
+  bool split_joint_areas = true;
   /** \brief Whether joints are placed by rigid areas fitted to the input surfaces. */
   bool fit_parts_to_input = true;
   /** \brief Joints measured in fewer intervals than this are dropped (capped at the count). */

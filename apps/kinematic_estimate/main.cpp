@@ -666,6 +666,11 @@ main (int argc, char** argv)
                   "a joint between them (beyond the paper: finds hips and shoulders inside trunk areas)")
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--split-joint-areas", options.cones.split_joint_areas,
+                  "Split a non-rigid area whose two sides share no pivot into two joints and the rigid bone "
+                  "between them (beyond the paper: finds the second joint of a short bone, an upper arm or a neck)")
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--fit-parts-to-input", options.cones.fit_parts_to_input,
                   "Place each joint by its rigid neighbours' motions fitted to the input surfaces (point-to-plane "
                   "ICP) instead of to Step II's aligned frames, which let limbs slide along their axes (beyond the "

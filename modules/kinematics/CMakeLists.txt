@@ -20,6 +20,8 @@ pcl_kinematics_add_module(kinematics
     src/kinematic_cone_estimator.cpp
     src/kinematic_cylinders.cpp
     src/rigid_area_split.cpp
+    src/joint_area_split.cpp
+    src/area_adjacency.cpp
     src/kinematic_estimator.cpp
     src/joint_pivot.cpp
     src/bone_length_optimizer.cpp

@@ -196,10 +196,11 @@ TEST (KinematicEstimator, JointsThatBendLessThanTheMinimumAreDropped)
 {
   const Scenario s = makeScenario ("human", 441, 0.0);
   const auto structureWith = [&] (double min_bend) {
-    // Without the split of two-part areas, which also depends on the minimum bend.
+    // Without the splits of two-part and two-joint areas, which also depend on the minimum bend.
     return estimateStructure ({s.interval}, [&] (KinematicEstimator& e) {
       e.setMinimumBend (min_bend);
       e.setSplitTwoPartAreas (false);
+      e.setSplitJointAreas (false);
     });
   };
   const auto nonRigidAreas = [] (const KinematicStructure& structure) {

@@ -2,6 +2,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <cmath>
+
 namespace pcl {
 namespace kinematics {
 
@@ -34,6 +36,21 @@ fitJointPivot (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::
     if (curvature[i] > 0.0 && curvature[i] >= min_relative_curvature * curvature[2])
       pivot += eigen.eigenvectors ().col (i) * (eigen.eigenvectors ().col (i).dot (residual) / curvature[i]);
   return pivot;
+}
+
+double
+pivotResidual (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& x)
+{
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t p = 0; p < parts.size (); ++p)
+    for (std::size_t q = p + 1; q < parts.size (); ++q)
+      for (std::size_t f = 0; f < parts[p].size () && f < parts[q].size (); ++f)
+      {
+        sum += (parts[p][f].apply (x) - parts[q][f].apply (x)).squaredNorm ();
+        ++count;
+      }
+  return count > 0 ? std::sqrt (sum / count) : 0.0;
 }
 
 Eigen::Vector3d

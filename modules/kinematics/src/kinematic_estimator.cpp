@@ -1,10 +1,12 @@
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
 #include <pcl/kinematics/kinematics/surface_rigid_fit.h>
 
+#include "area_adjacency.h"
 #include "disjoint_sets.h"
 
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
+#include <pcl/kinematics/kinematics/joint_area_split.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/joint_tree.h>
 #include <pcl/kinematics/kinematics/kinematic_cylinders.h>
@@ -27,6 +29,7 @@ namespace pcl {
 namespace kinematics {
 namespace {
 
+using detail::adjacentAreas;
 using detail::DisjointSets;
 
 /** A joint of one interval (section 6.3.1): a non-rigid area, or a tip. */
@@ -77,31 +80,6 @@ centroidTrack (const AlignedInterval& interval, const std::vector<int>& vertices
     track.push_back (sum / (total > 0.0 ? total : static_cast<double> (vertices.size ())));
   }
   return track;
-}
-
-/** Pairs of areas that share a vertex or are joined by a mesh edge. */
-std::set<std::pair<int, int>>
-adjacentAreas (const TriangleMesh& reference, const std::vector<SurfaceArea>& areas)
-{
-  std::vector<std::vector<int>> areas_of_vertex (static_cast<std::size_t> (reference.vertexCount ()));
-  for (const SurfaceArea& area : areas)
-    for (int v : area.vertices)
-      areas_of_vertex[v].push_back (area.label);
-  std::set<std::pair<int, int>> pairs;
-  auto link = [&] (int a, int b) {
-    if (a != b)
-      pairs.emplace (std::min (a, b), std::max (a, b));
-  };
-  for (const auto& here : areas_of_vertex)
-    for (int a : here)
-      for (int b : here)
-        link (a, b);
-  const Edges& edges = reference.topology ().edges ();
-  for (Eigen::Index e = 0; e < edges.rows (); ++e)
-    for (int a : areas_of_vertex[edges (e, 0)])
-      for (int b : areas_of_vertex[edges (e, 1)])
-        link (a, b);
-  return pairs;
 }
 
 /** Shared vertices of two ascending lists, over the smaller list's size. */
@@ -798,6 +776,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   const double min_bend = minimum_bend_ * M_PI / 180.0;
   RigidAreaSplitSettings split_settings;
   split_settings.min_bend = min_bend;
+  JointAreaSplitSettings joint_split_settings;
+  joint_split_settings.min_bend = min_bend;
   const int frame_count = intervals_.back ()->interval.end + 1;
   const double radius = joint_match_distance_ * intervals_.front ()->referenceMesh ().boundingBoxDiagonal ();
   std::vector<GlobalJoint> global;
@@ -808,6 +788,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     structure.segmentations.push_back (growKinematicCylinders (interval, structure.cones.intervals[i], settings));
     if (split_two_part_areas_)
       splitTwoPartAreas (interval, structure.segmentations.back (), split_settings);
+    if (split_joint_areas_)
+      splitCompoundJointAreas (interval, structure.segmentations.back (), joint_split_settings);
     partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i], min_bend,
                                           coincident_joint_distance_, fit_parts_to_input_));
     const std::string name =

@@ -34,6 +34,13 @@ Eigen::Vector3d
 fitJointPivot (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& prior,
                double min_relative_curvature = 0.5);
 
+/** \brief How well one pivot serves the parts: the root mean square, over the frames and the
+  * pairs of parts, of |P_f x - Q_f x| (zero for an exact ball joint at \a x; 0 with fewer than
+  * two parts).
+  */
+double
+pivotResidual (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& x);
+
 /** \brief Where the pivot \a x is in frame \a f: the mean of its images under every part's motion. */
 Eigen::Vector3d
 pivotInFrame (const std::vector<std::vector<RigidMotion>>& parts, const Eigen::Vector3d& x, int f);

@@ -192,6 +192,20 @@ public:
   bool
   getSplitTwoPartAreas () const { return split_two_part_areas_; }
 
+  /** \brief Whether a non-rigid area of Step III.ii that holds two joints is split into two
+    * non-rigid areas and the rigid middle between them (splitCompoundJointAreas (); default
+    * true; false: one joint per area, as in the paper). Beyond the paper: where the bone between
+    * two joints is short (an upper arm, a neck), their skin blends meet and the clustering
+    * makes one non-rigid area of both; the split is made where the area's two sides share no
+    * pivot and each shares one with the middle. Both joints must bend by setMinimumBend ().
+    */
+  void
+  setSplitJointAreas (bool split) { split_joint_areas_ = split; }
+
+  /** \brief Whether non-rigid areas holding two joints are split. */
+  bool
+  getSplitJointAreas () const { return split_joint_areas_; }
+
   /** \brief Whether each joint is placed by its neighbouring rigid areas' motions fitted to the
     * input surfaces (default true) rather than to Step II's aligned frames. Beyond the paper:
     * Step II lets a limb slide along its own axis (its geodesic coordinates change as its
@@ -256,6 +270,7 @@ private:
   double minimum_articulation_ = kDefaultMinimumArticulation;
   int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
   bool split_two_part_areas_ = true;
+  bool split_joint_areas_ = true;
   bool fit_parts_to_input_ = true;
   ProgressCallback progress_;
 };

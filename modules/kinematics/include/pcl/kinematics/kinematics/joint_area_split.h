@@ -1,0 +1,59 @@
+#pragma once
+
+#include <pcl/kinematics/common/aligned_interval.h>
+#include <pcl/kinematics/kinematics/kinematic_structure.h>
+
+namespace pcl {
+namespace kinematics {
+
+/** \brief When a non-rigid area of Step III.ii holds two joints (splitCompoundJointAreas). */
+struct JointAreaSplitSettings
+{
+  /** \brief Only an area whose worst pair of rigid neighbours leaves a pivot residual
+    * (pivotResidual at their least-squares pivot) above this factor times the interval's
+    * typical one (the median over its non-rigid areas) is tried: the others turn about one
+    * point as well as the alignment can tell.
+    */
+  double min_residual_factor = 3.0;
+  /** \brief Each of the two joints must leave at most this fraction of the one joint's pivot
+    * residual (0.5 also split single joints whose sides Step II bends, see doc/kinematics.md).
+    */
+  double max_residual_ratio = 0.35;
+  /** \brief The rigid middle keeps at least this many vertices (fewer do not fix a motion
+    * against the alignment noise).
+    */
+  int min_vertices = 15;
+  /** \brief Both joints must bend by at least this much (radians, as relativeTurn and a
+    * joint's bend).
+    */
+  double min_bend = 8.0 * 3.14159265358979323846 / 180.0;
+};
+
+/** \brief Beyond the paper: splits each non-rigid area that holds two joints into a non-rigid
+  * area, a rigid middle and a second non-rigid area.
+  *
+  * Why: where the bone between two joints is short (a quadruped's upper arm, a human's neck
+  * between the chest and the head), the skin blends of the two joints meet, no annulus between
+  * them is rigid, and the merge-error clustering makes one non-rigid area of both. Its joint
+  * then sits at a pivot that neither side's motion supports, and one of the two joints is
+  * missing from the skeleton.
+  *
+  * The test is the pivot itself: the two rigid neighbours that one point serves worst (the
+  * largest pivotResidual) are taken as the two sides; the area's vertices are ordered by
+  * t = d_a / (d_a + d_b), their distances to either side in the reference; the middle third
+  * (1/3 <= t <= 2/3) is fitted with one motion. The area is split when that motion and each
+  * side share a pivot far better than the two sides do (JointAreaSplitSettings), and both new
+  * joints bend.
+  * \param[in] interval Step II's interval whose reference mesh \a segmentation labels
+  * \param[in,out] segmentation its areas; a split area keeps the side of its first
+  *                neighbour, the middle and the other side become new areas (labels after the
+  *                existing ones, the same chain, SurfaceArea::joint -1)
+  * \param[in] settings when to split
+  * \return the number of areas split
+  */
+int
+splitCompoundJointAreas (const AlignedInterval& interval, IntervalSegmentation& segmentation,
+                         const JointAreaSplitSettings& settings = JointAreaSplitSettings ());
+
+}  // namespace kinematics
+}  // namespace pcl
