@@ -2,112 +2,23 @@
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/rigid_motion.h>
 
+#include "tube.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 
-#include <cmath>
-#include <random>
 #include <vector>
 
 namespace pcl {
 namespace kinematics {
 namespace {
 
-constexpr int kAround = 16;
-constexpr int kAlong = 80;
-constexpr double kLength = 2.0;
-constexpr double kRadius = 0.1;
-constexpr double kSpacing = kLength / (kAlong - 1);
-
-int
-tubeVertex (int i, int j)
-{
-  return i * kAround + (j % kAround);
-}
-
-double
-ringX (double i)
-{
-  return kSpacing * i;
-}
-
-/** A hinge of the tube: at ring \a ring, about \a axis, by up to \a degrees. */
-struct Hinge
-{
-  double ring;
-  Eigen::Vector3d axis;
-  double degrees;
-};
-
-/** A tube along x bent at \a hinges (ascending rings) over \a frames frames, each hinge with its
-  * own frequency, every vertex with Gaussian noise of \a noise; reference frame 0 is straight. */
-AlignedInterval
-hingedTube (const std::vector<Hinge>& hinges, double noise, int frames, unsigned seed)
-{
-  std::mt19937 random (seed);
-  std::normal_distribution<double> gauss (0.0, noise);
-  Faces faces (2 * (kAlong - 1) * kAround, 3);
-  int face = 0;
-  for (int i = 0; i + 1 < kAlong; ++i)
-    for (int j = 0; j < kAround; ++j)
-    {
-      faces.row (face++) << tubeVertex (i, j), tubeVertex (i + 1, j), tubeVertex (i + 1, j + 1);
-      faces.row (face++) << tubeVertex (i, j), tubeVertex (i + 1, j + 1), tubeVertex (i, j + 1);
-    }
-  std::vector<TriangleMesh> meshes;
-  for (int f = 0; f < frames; ++f)
-  {
-    Vertices vertices (kAlong * kAround, 3);
-    for (int i = 0; i < kAlong; ++i)
-      for (int j = 0; j < kAround; ++j)
-      {
-        const double phi = 2.0 * M_PI * j / kAround;
-        Eigen::Vector3d p (ringX (i), kRadius * std::cos (phi), kRadius * std::sin (phi));
-        // Forward kinematics in reference coordinates: the farthest hinge turns first.
-        for (std::size_t k = hinges.size (); k-- > 0;)
-        {
-          if (i <= hinges[k].ring)
-            continue;
-          const double angle = hinges[k].degrees * M_PI / 180.0 * std::sin (2.0 * M_PI * (k + 1) * f / frames);
-          const Eigen::Vector3d centre (ringX (hinges[k].ring), 0.0, 0.0);
-          p = centre + Eigen::AngleAxisd (angle, hinges[k].axis.normalized ()) * (p - centre);
-        }
-        p += Eigen::Vector3d (gauss (random), gauss (random), gauss (random));
-        vertices.row (tubeVertex (i, j)) = p.transpose ();
-      }
-    meshes.emplace_back (std::move (vertices), faces);
-  }
-  AlignedInterval interval;
-  interval.interval = Interval{0, frames - 1};
-  interval.reference_frame = 0;
-  interval.frames = MeshSequence (std::move (meshes));
-  interval.deformed = false;
-  return interval;
-}
-
-/** Areas of the rings between consecutive \a cuts, alternately rigid and non-rigid. */
-IntervalSegmentation
-alternatingAreas (const std::vector<int>& cuts)
-{
-  IntervalSegmentation segmentation;
-  segmentation.labels.assign (kAlong * kAround, -1);
-  for (std::size_t a = 0; a + 1 < cuts.size (); ++a)
-  {
-    SurfaceArea area;
-    area.label = static_cast<int> (a);
-    area.kind = a % 2 == 0 ? AreaKind::Rigid : AreaKind::NonRigid;
-    area.chain = 0;
-    for (int i = cuts[a]; i < cuts[a + 1]; ++i)
-      for (int j = 0; j < kAround; ++j)
-      {
-        area.vertices.push_back (tubeVertex (i, j));
-        segmentation.labels[tubeVertex (i, j)] = area.label;
-      }
-    segmentation.areas.push_back (area);
-  }
-  return segmentation;
-}
+using testing::hingedTube;
+using testing::kAround;
+using testing::kSpacing;
+using testing::ringAreas;
+using testing::ringX;
 
 // Rigid [0, 14), joint [14, 20), rigid [20, 34), joint [34, 50), rigid [50, 64), joint [64, 70),
 // rigid [70, 80): the middle joint area is the one that may hold two hinges.
@@ -140,7 +51,7 @@ TEST (JointAreaSplit, AnAreaWithTwoHingesBecomesTwoJointsAtTheHinges)
                                                  {second, kSecondAxis, 40.0},
                                                  {67.0, Eigen::Vector3d::UnitZ (), 30.0}},
                                                 1e-3, 24, static_cast<unsigned> (first * 10));
-    IntervalSegmentation segmentation = alternatingAreas (kCuts);
+    IntervalSegmentation segmentation = ringAreas (interval, kCuts, true);
     ASSERT_EQ (splitCompoundJointAreas (interval, segmentation), 1) << "hinges at rings " << first << ", " << second;
     ASSERT_EQ (segmentation.areas.size (), kCuts.size () + 1);
     const SurfaceArea& near_first = segmentation.areas[3];
@@ -179,7 +90,7 @@ TEST (JointAreaSplit, AnAreaWithOneHingeIsLeftAlone)
                                                  {ring, Eigen::Vector3d (0.0, 0.3, 1.0), 40.0},
                                                  {67.0, Eigen::Vector3d::UnitZ (), 30.0}},
                                                 1e-3, 24, static_cast<unsigned> (ring));
-    IntervalSegmentation segmentation = alternatingAreas (kCuts);
+    IntervalSegmentation segmentation = ringAreas (interval, kCuts, true);
     EXPECT_EQ (splitCompoundJointAreas (interval, segmentation), 0) << "hinge at ring " << ring;
     EXPECT_EQ (segmentation.areas.size (), kCuts.size () - 1);
   }
@@ -193,7 +104,7 @@ TEST (JointAreaSplit, ASecondHingeThatBarelyBendsIsNoJoint)
                                                {46.0, Eigen::Vector3d::UnitY (), 3.0},
                                                {67.0, Eigen::Vector3d::UnitZ (), 30.0}},
                                               1e-3, 24, 3);
-  IntervalSegmentation segmentation = alternatingAreas (kCuts);
+  IntervalSegmentation segmentation = ringAreas (interval, kCuts, true);
   EXPECT_EQ (splitCompoundJointAreas (interval, segmentation), 0);
 }
 
@@ -203,7 +114,7 @@ TEST (JointAreaSplit, TooFewJointsToTellTheTypicalResidual)
   const AlignedInterval interval = hingedTube ({{37.5, Eigen::Vector3d::UnitZ (), 35.0},
                                                {46.0, Eigen::Vector3d::UnitY (), 40.0}},
                                               1e-3, 24, 5);
-  IntervalSegmentation segmentation = alternatingAreas ({0, 34, 50, 80});
+  IntervalSegmentation segmentation = ringAreas (interval, {0, 34, 50, 80}, true);
   EXPECT_EQ (splitCompoundJointAreas (interval, segmentation), 0);
   EXPECT_EQ (segmentation.areas.size (), 3u);
 }

@@ -1,6 +1,8 @@
 #include <pcl/kinematics/kinematics/rigid_area_split.h>
 #include <pcl/kinematics/kinematics/rigid_motion.h>
 
+#include "tube.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -13,95 +15,19 @@ namespace pcl {
 namespace kinematics {
 namespace {
 
-constexpr int kAround = 16;
-constexpr int kAlong = 80;
-constexpr double kLength = 2.0;
-constexpr double kRadius = 0.1;
+using testing::hingedTube;
+using testing::kAlong;
+using testing::kAround;
+using testing::kSpacing;
+using testing::ringAreas;
+using testing::ringX;
+using testing::tubeVertex;
 
-/** Vertex of ring i (along x), position j around it. */
-int
-tubeVertex (int i, int j)
-{
-  return i * kAround + (j % kAround);
-}
-
-Faces
-tubeFaces ()
-{
-  Faces faces (2 * (kAlong - 1) * kAround, 3);
-  int f = 0;
-  for (int i = 0; i + 1 < kAlong; ++i)
-    for (int j = 0; j < kAround; ++j)
-    {
-      faces.row (f++) << tubeVertex (i, j), tubeVertex (i + 1, j), tubeVertex (i + 1, j + 1);
-      faces.row (f++) << tubeVertex (i, j), tubeVertex (i + 1, j + 1), tubeVertex (i, j + 1);
-    }
-  return faces;
-}
-
-double
-ringX (int i)
-{
-  return kLength * i / (kAlong - 1);
-}
-
-/** A tube along x whose part beyond \a hinge_x turns about the z axis through (hinge_x, 0, 0) by
-  * bend_degrees * sin (phase) in frame f; every vertex gets Gaussian noise of \a noise. */
+/** The tube turning at ring \a hinge_ring about z by up to \a bend_degrees. */
 AlignedInterval
-bentTube (double hinge_x, double bend_degrees, double noise, int frames, unsigned seed)
+bentTube (double hinge_ring, double bend_degrees, double noise, int frames, unsigned seed)
 {
-  std::mt19937 random (seed);
-  std::normal_distribution<double> gauss (0.0, noise);
-  const Faces faces = tubeFaces ();
-  std::vector<TriangleMesh> meshes;
-  for (int f = 0; f < frames; ++f)
-  {
-    const double angle = bend_degrees * M_PI / 180.0 * std::sin (2.0 * M_PI * f / frames);
-    const Eigen::Matrix3d turn = Eigen::AngleAxisd (angle, Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
-    const Eigen::Vector3d hinge (hinge_x, 0.0, 0.0);
-    Vertices vertices (kAlong * kAround, 3);
-    for (int i = 0; i < kAlong; ++i)
-      for (int j = 0; j < kAround; ++j)
-      {
-        const double phi = 2.0 * M_PI * j / kAround;
-        Eigen::Vector3d p (ringX (i), kRadius * std::cos (phi), kRadius * std::sin (phi));
-        if (p.x () > hinge_x)
-          p = hinge + turn * (p - hinge);
-        p += Eigen::Vector3d (gauss (random), gauss (random), gauss (random));
-        vertices.row (tubeVertex (i, j)) = p.transpose ();
-      }
-    meshes.emplace_back (std::move (vertices), faces);
-  }
-  AlignedInterval interval;
-  interval.interval = Interval{0, frames - 1};
-  interval.reference_frame = 0;  // the unbent pose
-  interval.frames = MeshSequence (std::move (meshes));
-  interval.deformed = false;
-  return interval;
-}
-
-/** Rigid areas of the rings [begin, end) for each of \a cuts' consecutive pairs. */
-IntervalSegmentation
-ringAreas (const AlignedInterval& interval, const std::vector<int>& cuts)
-{
-  IntervalSegmentation segmentation;
-  segmentation.interval = interval.interval;
-  segmentation.reference_frame = interval.reference_frame;
-  segmentation.labels.assign (kAlong * kAround, -1);
-  for (std::size_t a = 0; a + 1 < cuts.size (); ++a)
-  {
-    SurfaceArea area;
-    area.label = static_cast<int> (a);
-    area.chain = 0;
-    for (int i = cuts[a]; i < cuts[a + 1]; ++i)
-      for (int j = 0; j < kAround; ++j)
-      {
-        area.vertices.push_back (tubeVertex (i, j));
-        segmentation.labels[tubeVertex (i, j)] = area.label;
-      }
-    segmentation.areas.push_back (area);
-  }
-  return segmentation;
+  return hingedTube ({{hinge_ring, Eigen::Vector3d::UnitZ (), bend_degrees}}, noise, frames, seed);
 }
 
 double
@@ -118,11 +44,10 @@ const std::vector<int> kCuts{0, 20, 60, 80};
 
 TEST (RigidAreaSplit, SplitsTheAreaThatHoldsAHingeAtTheHinge)
 {
-  const double spacing = kLength / (kAlong - 1);
   for (double hinge_ring : {27.3, 38.6, 49.1})
   {
-    const double hinge_x = ringX (0) + hinge_ring * spacing;
-    const AlignedInterval interval = bentTube (hinge_x, 35.0, 1e-3, 20, static_cast<unsigned> (hinge_ring * 10));
+    const double hinge_x = ringX (hinge_ring);
+    const AlignedInterval interval = bentTube (hinge_ring, 35.0, 1e-3, 20, static_cast<unsigned> (hinge_ring * 10));
     IntervalSegmentation segmentation = ringAreas (interval, kCuts);
     ASSERT_EQ (splitTwoPartAreas (interval, segmentation), 1) << "hinge at ring " << hinge_ring;
     ASSERT_EQ (segmentation.areas.size (), 5u);
@@ -132,7 +57,7 @@ TEST (RigidAreaSplit, SplitsTheAreaThatHoldsAHingeAtTheHinge)
     const SurfaceArea& joint = segmentation.areas[4];
     EXPECT_EQ (joint.kind, AreaKind::NonRigid);
     EXPECT_EQ (segmentation.areas[3].kind, AreaKind::Rigid);
-    EXPECT_NEAR (meanX (interval, joint.vertices), hinge_x, 1.5 * spacing) << "hinge at ring " << hinge_ring;
+    EXPECT_NEAR (meanX (interval, joint.vertices), hinge_x, 1.5 * kSpacing) << "hinge at ring " << hinge_ring;
     // Each vertex of the old area is in exactly one of its three pieces, and labelled so.
     std::size_t pieces = 0;
     for (int a : {1, 3, 4})
@@ -149,7 +74,7 @@ TEST (RigidAreaSplit, LeavesRigidAndBarelyBendingAreasAlone)
 {
   for (double bend : {0.0, 4.0})
   {
-    const AlignedInterval interval = bentTube (ringX (41), bend, 1e-3, 20, 7);
+    const AlignedInterval interval = bentTube (41, bend, 1e-3, 20, 7);
     IntervalSegmentation segmentation = ringAreas (interval, kCuts);
     EXPECT_EQ (splitTwoPartAreas (interval, segmentation), 0) << bend << " degrees";
     EXPECT_EQ (segmentation.areas.size (), 3u);
@@ -161,7 +86,7 @@ TEST (RigidAreaSplit, PiecesThatDoNotTouchAreNotSplit)
   // One area of two separate stretches of the tube, rings [10, 30) and [45, 65), with the
   // hinge between them: they move apart, but no joint lies between pieces that do not touch.
   // Six clean areas around them set the noise level.
-  const AlignedInterval interval = bentTube (ringX (37), 35.0, 1e-3, 20, 5);
+  const AlignedInterval interval = bentTube (37, 35.0, 1e-3, 20, 5);
   IntervalSegmentation segmentation = ringAreas (interval, {0, 5, 10, 30, 33, 41, 45, 65, 70, 75, 80});
   SurfaceArea& pieces = segmentation.areas[2];
   SurfaceArea& other = segmentation.areas[6];
@@ -183,7 +108,7 @@ TEST (RigidAreaSplit, SplitsAnAreaWithTwoHingesIntoThreeParts)
 {
   // One area over the whole tube, bent at two places: the rings beyond the second hinge turn
   // again, about y, relative to the middle.
-  AlignedInterval interval = bentTube (ringX (25), 30.0, 1e-3, 24, 11);
+  AlignedInterval interval = bentTube (25, 30.0, 1e-3, 24, 11);
   const Eigen::Vector3d second (ringX (55), 0.0, 0.0);
   for (int f = 0; f < interval.frames.size (); ++f)
   {
@@ -216,9 +141,8 @@ TEST (RigidAreaSplit, SplitsAnAreaWithTwoHingesIntoThreeParts)
       joints.push_back (meanX (interval, area.vertices));
   ASSERT_EQ (joints.size (), 2u);
   std::sort (joints.begin (), joints.end ());
-  const double spacing = kLength / (kAlong - 1);
-  EXPECT_NEAR (joints[0], ringX (25), 1.5 * spacing);
-  EXPECT_NEAR (joints[1], ringX (55), 1.5 * spacing);
+  EXPECT_NEAR (joints[0], ringX (25), 1.5 * kSpacing);
+  EXPECT_NEAR (joints[1], ringX (55), 1.5 * kSpacing);
 }
 
 }  // namespace
