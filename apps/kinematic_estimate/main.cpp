@@ -668,7 +668,7 @@ main (int argc, char** argv)
       ->group (step3);
   app.add_option ("--split-joint-areas", options.cones.split_joint_areas,
                   "Split a non-rigid area whose two sides share no pivot into two joints and the rigid bone "
-                  "between them (beyond the paper: finds the second joint of a short bone, an upper arm or a neck)")
+                  "between them (beyond the paper: finds the second joint of a short bone, such as a quadruped's upper arm)")
       ->capture_default_str ()
       ->group (step3);
   app.add_option ("--fit-parts-to-input", options.cones.fit_parts_to_input,

@@ -32,9 +32,9 @@ struct JointAreaSplitSettings
 /** \brief Beyond the paper: splits each non-rigid area that holds two joints into a non-rigid
   * area, a rigid middle and a second non-rigid area.
   *
-  * Why: where the bone between two joints is short (a quadruped's upper arm, a human's neck
-  * between the chest and the head), the skin blends of the two joints meet, no annulus between
-  * them is rigid, and the merge-error clustering makes one non-rigid area of both. Its joint
+  * Why: where the bone between two joints is short (a quadruped's upper arm, a tail segment),
+  * the skin blends of the two joints meet, no annulus between them is rigid, and the
+  * merge-error clustering makes one non-rigid area of both. Its joint
   * then sits at a pivot that neither side's motion supports, and one of the two joints is
   * missing from the skeleton.
   *

@@ -195,7 +195,7 @@ public:
   /** \brief Whether a non-rigid area of Step III.ii that holds two joints is split into two
     * non-rigid areas and the rigid middle between them (splitCompoundJointAreas (); default
     * true; false: one joint per area, as in the paper). Beyond the paper: where the bone between
-    * two joints is short (an upper arm, a neck), their skin blends meet and the clustering
+    * two joints is short (a quadruped's upper arm), their skin blends meet and the clustering
     * makes one non-rigid area of both; the split is made where the area's two sides share no
     * pivot and each shares one with the middle. Both joints must bend by setMinimumBend ().
     */
