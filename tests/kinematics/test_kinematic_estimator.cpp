@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <iostream>
 #include <random>
@@ -72,6 +73,28 @@ TEST (JointPivot, RecoversTheCentreOfABallJoint)
   EXPECT_LT ((pivot - centre).norm (), 1e-9);
   for (int f = 0; f < 12; ++f)
     EXPECT_LT ((pivotInFrame (parts, pivot, f) - parts[0][f].apply (centre)).norm (), 1e-3);
+}
+
+// The residual is the distance the two parts carry a point apart: none at a hinge's axis, and
+// 2 r sin (theta / 2) at a distance r from it when the hinge turns by theta.
+TEST (JointPivot, TheResidualIsHowFarThePartsCarryThePointApart)
+{
+  const Eigen::Vector3d centre (0.4, 1.1, -0.2);
+  const Eigen::Vector3d shift (0.3, -0.1, 0.2);
+  const Eigen::Matrix3d body = Eigen::AngleAxisd (0.5, Eigen::Vector3d (1.0, 2.0, 0.5).normalized ()).toRotationMatrix ();
+  std::vector<std::vector<RigidMotion>> parts (2);
+  double expected = 0.0;  // mean square at 0.1 from the axis
+  const std::vector<double> angles{0.1, 0.4, 0.7, 1.0};
+  for (double angle : angles)
+  {
+    parts[0].push_back (rotationAbout (centre, body, shift));
+    parts[1].push_back (rotationAbout (centre, body * Eigen::AngleAxisd (angle, Eigen::Vector3d::UnitZ ()).toRotationMatrix (), shift));
+    expected += std::pow (2.0 * 0.1 * std::sin (angle / 2.0), 2) / static_cast<double> (angles.size ());
+  }
+  EXPECT_NEAR (pivotResidual (parts, centre), 0.0, 1e-12);
+  EXPECT_NEAR (pivotResidual (parts, centre + Eigen::Vector3d (0.0, 0.0, 0.7)), 0.0, 1e-12);
+  EXPECT_NEAR (pivotResidual (parts, centre + Eigen::Vector3d (0.06, 0.08, 0.3)), std::sqrt (expected), 1e-12);
+  EXPECT_EQ (pivotResidual ({parts[0]}, centre + Eigen::Vector3d::Ones ()), 0.0);
 }
 
 TEST (JointPivot, AHingeTakesThePriorAlongItsAxisAndMotionlessPartsThePrior)
