@@ -117,10 +117,7 @@ splitCompoundJointAreas (const AlignedInterval& interval, IntervalSegmentation& 
 {
   const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
-  std::map<int, std::size_t> index_of;
-  for (std::size_t a = 0; a < areas.size (); ++a)
-    index_of[areas[a].label] = a;
-  // Rigid neighbours large enough to fix a motion.
+  // Rigid neighbours large enough to fix a motion (labels are indices into the areas).
   std::vector<std::vector<std::size_t>> sides (areas.size ());
   auto is_side = [&] (std::size_t a) {
     return areas[a].kind == AreaKind::Rigid
@@ -128,7 +125,7 @@ splitCompoundJointAreas (const AlignedInterval& interval, IntervalSegmentation& 
   };
   for (const auto& [x, y] : detail::adjacentAreas (reference, areas))
   {
-    const std::size_t a = index_of.at (x), b = index_of.at (y);
+    const auto a = static_cast<std::size_t> (x), b = static_cast<std::size_t> (y);
     if (areas[a].kind == AreaKind::NonRigid && is_side (b))
       sides[a].push_back (b);
     if (areas[b].kind == AreaKind::NonRigid && is_side (a))
