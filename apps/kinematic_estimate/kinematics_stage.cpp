@@ -200,6 +200,7 @@ estimateStructure (const std::vector<AlignedInterval>& aligned, const Kinematics
   KinematicEstimator estimator;
   estimator.setConeEstimator (configureCones (options));
   estimator.setMinimumBend (options.minimum_bend);
+  estimator.setMinimumFitGain (options.minimum_fit_gain);
   estimator.setCoincidentJointDistance (options.coincident_joint_distance);
   estimator.setMinimumArticulation (options.minimum_articulation);
   estimator.setSplitTwoPartAreas (options.split_areas);
@@ -219,6 +220,7 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
                     RunReport& report)
 {
   report.json ()["parameters"]["skeleton"] = {{"minimum_bend", options.minimum_bend},
+                                              {"minimum_fit_gain", options.minimum_fit_gain},
                                               {"coincident_joint_distance", options.coincident_joint_distance},
                                               {"minimum_articulation", options.minimum_articulation},
                                               {"split_areas", options.split_areas},

@@ -37,6 +37,9 @@ struct KinematicsStageOptions
   double minimum_annulus_ratio = recommendedConeSettings ().getMinimumAnnulusRatio ();
   /** \brief Joints that bend less than this over an interval are dropped, degrees. */
   double minimum_bend = KinematicEstimator::kDefaultMinimumBend;
+  /** \brief Joints whose rigid neighbours fit the input surfaces as one within this of how
+    * they fit apart are dropped, fraction of the diagonal. */
+  double minimum_fit_gain = KinematicEstimator::kDefaultMinimumFitGain;
   /** \brief Joints of one interval closer than this on average are one joint, fraction of the
     * diagonal (0: off). */
   double coincident_joint_distance = KinematicEstimator::kDefaultCoincidentJointDistance;

@@ -647,6 +647,13 @@ main (int argc, char** argv)
       ->check (CLI::Range (0.0, 179.0))
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--min-fit-gain", options.cones.minimum_fit_gain,
+                  "Joints whose neighbouring rigid areas, fitted to the input surfaces as one rigid body, lie on "
+                  "them within this of how they lie apart (RMS, fraction of the bounding-box diagonal) are dropped "
+                  "there (0: off; beyond the paper: Step II can bend a rigid segment that the input does not)")
+      ->check (CLI::Range (0.0, 1.0))
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--coincident-joints", options.cones.coincident_joint_distance,
                   "Two joints of one interval closer than this on average are one joint, at the mean of the two "
                   "(fraction of the bounding-box diagonal; 0: off, as the paper; beyond the paper: overlapping cones "

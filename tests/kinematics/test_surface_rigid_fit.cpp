@@ -1,10 +1,14 @@
 // Rigid parts fitted to an input surface (refineRigidMotionOnSurface): a tapered limb piece,
 // moved and re-triangulated, is found again from a start that slid along its axis, as Step II's
-// alignment lets limbs slide.
+// alignment lets limbs slide. And the gain of fitting two areas apart (separateFitGain): none
+// where the input is one rigid tube however the aligned frames bend it, the articulation's
+// misfit where the input bends, whatever the noise.
 
 #include <pcl/kinematics/alignment/surface_projection.h>
 #include <pcl/kinematics/kinematics/surface_rigid_fit.h>
 #include <pcl/kinematics/synthetic/primitives.h>
+
+#include "tube.h"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +17,7 @@
 #include <vector>
 
 using namespace pcl::kinematics;
+namespace tube = pcl::kinematics::testing;
 
 namespace {
 
@@ -105,4 +110,62 @@ TEST (SurfaceRigidFit, AFitThatMovesTooFarKeepsTheStart)
   // Too few vertices to fit six degrees of freedom: the start as well.
   const RigidMotion few = refineRigidMotionOnSurface (reference.vertices (), {0, 1, 2}, start, target, projection, 10, 0.1);
   EXPECT_TRUE (few.translation.isApprox (start.translation, 0.0));
+}
+
+namespace {
+
+/** Aligned frames of the tube bent by \a aligned_degrees at ring 35, fitted to input frames
+  * bent there by \a input_degrees with noise \a noise; Step II deformed the interval. */
+AlignedInterval
+tubeAlignedToInput (double aligned_degrees, double input_degrees, double noise)
+{
+  using tube::Hinge;
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ ();
+  AlignedInterval interval = tube::hingedTube ({Hinge{35, axis, aligned_degrees}}, 0.0, 24, 7);
+  const AlignedInterval input = tube::hingedTube ({Hinge{35, axis, input_degrees}}, noise, 24, 8);
+  interval.input = std::make_shared<const MeshSequence> (input.frames);
+  interval.deformed = true;
+  return interval;
+}
+
+/** separateFitGain () of rings [5, 30) and [40, 65), either side of the hinge. */
+double
+gainAcrossTheHinge (const AlignedInterval& interval)
+{
+  const IntervalSegmentation areas = tube::ringAreas (interval, {5, 30, 40, 65}, true);
+  std::vector<SurfaceProjection> projections (interval.frames.size ());
+  for (int f = 0; f < interval.frames.size (); ++f)
+    projections[f].setInputMesh ((*interval.input)[f]);
+  const std::vector<int>& first = areas.areas[0].vertices;
+  const std::vector<int>& second = areas.areas[2].vertices;
+  const auto refined = [&] (const std::vector<int>& part) {
+    return refineAreaMotionsOnInput (interval, part, areaMotions (interval, part), projections, 10, 0.1);
+  };
+  return separateFitGain (interval, first, refined (first), second, refined (second), projections, 10, 0.1);
+}
+
+}  // namespace
+
+TEST (SeparateFitGain, ARigidInputGainsNothingHoweverTheAlignmentBendsIt)
+{
+  for (const double noise : {0.0, 0.004})
+  {
+    SCOPED_TRACE (noise);
+    // The input does not bend; Step II's frames turn the far half by up to 25 degrees.
+    const AlignedInterval interval = tubeAlignedToInput (25.0, 0.0, noise);
+    EXPECT_LT (gainAcrossTheHinge (interval), 0.1 * std::max (noise, 1e-3));
+  }
+}
+
+TEST (SeparateFitGain, ABendingInputGainsTheArticulationsMisfitWhateverTheNoise)
+{
+  // Both sides 0.63 long, turning by up to 20 degrees against each other: one rigid motion of
+  // both leaves them centimetres off the surface (the tube is 2 long), far above the 3e-4 of
+  // the diagonal of the default threshold.
+  const double exact = gainAcrossTheHinge (tubeAlignedToInput (20.0, 20.0, 0.0));
+  EXPECT_GT (exact, 0.01);
+  // Noise of 0.004 in every coordinate puts each side's own fit about 0.004 off the surface;
+  // it adds alike to both squares and the gain stays within a tenth.
+  const double noisy = gainAcrossTheHinge (tubeAlignedToInput (20.0, 20.0, 0.004));
+  EXPECT_NEAR (noisy, exact, 0.1 * exact);
 }

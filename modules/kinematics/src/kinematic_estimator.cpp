@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -50,6 +51,9 @@ struct LocalJoint
   /** How far its neighbouring rigid areas turn against each other over the interval
     * (bendAngle); infinity where there are fewer than two. */
   double bend = std::numeric_limits<double>::infinity ();
+  /** How much better its neighbouring rigid areas fit the input surfaces apart than as one
+    * (the largest separateFitGain () over their pairs); infinity where not measured. */
+  double fit_gain = std::numeric_limits<double>::infinity ();
 };
 
 /** Section 6.3.1: one interval's joints and candidate bones. */
@@ -112,6 +116,9 @@ constexpr int kPartFitIterations = 10;
   * Step II put it has slid off a part too small or too smooth to pin down; Step II's motion is
   * kept. */
 constexpr double kPartFitMaxShift = 0.03;
+
+/** How many frames of an interval separateFitGain () reads, about (setMinimumFitGain ()). */
+constexpr int kFitGainFrames = 10;
 
 /** The quantile over the frames at which a joint's bend is measured. After Step II a few badly
   * aligned frames can turn two areas against each other, so the bend must hold in a tenth of
@@ -253,17 +260,18 @@ removeJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_ve
 }
 
 /** Removes the joints of \a partial whose neighbouring rigid areas turn against each other by
-  * less than \a min_bend over the interval: such a non-rigid area is noise in the merge-error
-  * (a rigid segment does not bend), so its areas become rigid and its bones are contracted.
+  * less than \a min_bend over the interval, or fit the input surfaces as one rigid body within
+  * \a min_fit_gain of how they fit apart: such a non-rigid area is noise in the merge-error (a
+  * rigid segment does not bend), so its areas become rigid and its bones are contracted.
   * When every joint is that stiff the motion is too small to tell (a short capture), and all
   * are kept (PartialStructure::all_stiff). */
 void
 removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joint_vertices,
-                   std::vector<SurfaceArea>& areas, double min_bend)
+                   std::vector<SurfaceArea>& areas, double min_bend, double min_fit_gain)
 {
   std::vector<bool> stiff;
   for (const LocalJoint& joint : partial.joints)
-    stiff.push_back (joint.bend < min_bend);
+    stiff.push_back (joint.bend < min_bend || joint.fit_gain < min_fit_gain);
   partial.all_stiff = !stiff.empty () && std::all_of (stiff.begin (), stiff.end (), [] (bool b) { return b; });
   if (partial.all_stiff)
     return;
@@ -321,13 +329,33 @@ mergeCoincidentJoints (PartialStructure& partial, std::vector<std::vector<int>>&
   removeJoints (partial, joint_vertices, areas, drop, merged_into);
 }
 
+/** The largest separateFitGain () over the pairs of a joint's rigid neighbours (\a neighbours,
+  * indices of \a areas, each with its motions refined on the input in \a refined): a pelvis
+  * is a joint when either thigh moves apart from the trunk. */
+double
+largestSeparateFitGain (const AlignedInterval& interval, const std::vector<SurfaceArea>& areas,
+                        const std::set<int>& neighbours, const std::map<int, std::vector<RigidMotion>>& refined,
+                        const std::vector<SurfaceProjection>& projections, double max_shift)
+{
+  // About kFitGainFrames frames tell a joint from a rigid segment as well as all of them.
+  const int frame_step = std::max (1, static_cast<int> (projections.size ()) / kFitGainFrames);
+  double largest = 0.0;
+  for (auto p = neighbours.begin (); p != neighbours.end (); ++p)
+    for (auto q = std::next (p); q != neighbours.end (); ++q)
+      largest = std::max (largest, separateFitGain (interval, areas[*p].vertices, refined.at (*p), areas[*q].vertices,
+                                                    refined.at (*q), projections, kPartFitIterations, max_shift,
+                                                    frame_step));
+  return largest;
+}
+
 /** Section 6.3.1 on one interval: a joint per non-rigid area (areas of overlapping cones that
   * mostly coincide are one joint), a candidate bone between joints whose areas touch each other
   * or one rigid part (rigid areas that touch are one part), and a tip per cone whose leaf bone
   * goes to the joint geodesically nearest to the leaf (section 6.3.2's last step). */
 PartialStructure
 partialStructure (const AlignedInterval& interval, IntervalSegmentation& segmentation,
-                  const IntervalCones& cones, double min_bend, double coincident_distance, bool fit_to_input)
+                  const IntervalCones& cones, double min_bend, double min_fit_gain, double coincident_distance,
+                  bool fit_to_input)
 {
   const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
@@ -445,12 +473,15 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
     for (int f = 0; f < interval.frames.size (); ++f)
       joint.positions.push_back (pivotInFrame (placing, pivot, f));
     joint.bend = bendAngle (motions, bendQuantile (interval));
+    // Only where the bend test leaves the joint: the union's fit is the costly part.
+    if (on_input && min_fit_gain > 0.0 && joint.bend >= min_bend)
+      joint.fit_gain = largestSeparateFitGain (interval, areas, rigid_neighbours[j], refined_motions, projections, max_shift);
     partial.joints.push_back (std::move (joint));
   }
 
   placeOnCones (cones, areas, interval.referenceMesh ().vertexCount (), partial);
 
-  removeStiffJoints (partial, joint_vertices, areas, min_bend);
+  removeStiffJoints (partial, joint_vertices, areas, min_bend, min_fit_gain * reference.boundingBoxDiagonal ());
   mergeCoincidentJoints (partial, joint_vertices, areas, coincident_distance * reference.boundingBoxDiagonal ());
 
   // Tips and their leaf bones.
@@ -753,6 +784,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     throw KinematicsException ("kinematic structure: the minimum articulation must be in [0, 180) degrees");
   if (minimum_intervals_seen_ < 1)
     throw KinematicsException ("kinematic structure: a joint must be seen in at least one interval");
+  if (!(minimum_fit_gain_ >= 0.0) || !std::isfinite (minimum_fit_gain_))
+    throw KinematicsException ("kinematic structure: the minimum fit gain must be non-negative");
   if (!(minimum_bend_ >= 0.0 && minimum_bend_ < 180.0))
     throw KinematicsException ("kinematic structure: the minimum bend must be in [0, 180) degrees");
   structure = KinematicStructure ();
@@ -791,7 +824,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     if (split_joint_areas_)
       splitCompoundJointAreas (interval, structure.segmentations.back (), joint_split_settings);
     partials.push_back (partialStructure (interval, structure.segmentations.back (), structure.cones.intervals[i], min_bend,
-                                          coincident_joint_distance_, fit_parts_to_input_));
+                                          minimum_fit_gain_, coincident_joint_distance_, fit_parts_to_input_));
     const std::string name =
         "interval [" + std::to_string (interval.interval.begin) + ", " + std::to_string (interval.interval.end) + "]";
     if (partials.back ().joints.empty ())

@@ -3,6 +3,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace pcl {
@@ -73,6 +75,79 @@ refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int
                                                (*interval.input)[interval.interval.begin + static_cast<int> (f)],
                                                projections[f], iterations, max_shift);
   return motions;
+}
+
+namespace {
+
+/** The frames surfaceFitRms () reads, every \a frame_step-th: all but the reference frame, which
+  * is the aligned surface itself, not an input fitted to. */
+bool
+isFittedFrame (const AlignedInterval& interval, std::size_t f, int frame_step)
+{
+  return static_cast<int> (f) != interval.reference_frame - interval.interval.begin && f % frame_step == 0;
+}
+
+/** The sum of the squared distances of surfaceFitRms (), with their count. */
+std::pair<double, Eigen::Index>
+sumOfSquaredSurfaceDistances (const AlignedInterval& interval, const std::vector<int>& vertices,
+                              const std::vector<RigidMotion>& motions, const std::vector<SurfaceProjection>& projections,
+                              int frame_step)
+{
+  if (!interval.input || projections.size () != motions.size ())
+    return {0.0, 0};
+  const Vertices& reference = interval.referenceMesh ().vertices ();
+  Vertices moved (static_cast<Eigen::Index> (vertices.size ()), 3);
+  Vertices closest;
+  Eigen::VectorXd distances;
+  double sum = 0.0;
+  Eigen::Index count = 0;
+  for (std::size_t f = 0; f < motions.size (); ++f)
+  {
+    if (!isFittedFrame (interval, f, frame_step))
+      continue;
+    for (std::size_t i = 0; i < vertices.size (); ++i)
+      moved.row (static_cast<Eigen::Index> (i)) = motions[f].apply (reference.row (vertices[i]).transpose ()).transpose ();
+    projections[f].project (moved, closest, &distances);
+    sum += distances.squaredNorm ();
+    count += distances.size ();
+  }
+  return {sum, count};
+}
+
+}  // namespace
+
+double
+surfaceFitRms (const AlignedInterval& interval, const std::vector<int>& vertices,
+               const std::vector<RigidMotion>& motions, const std::vector<SurfaceProjection>& projections,
+               int frame_step)
+{
+  const auto [sum, count] = sumOfSquaredSurfaceDistances (interval, vertices, motions, projections, frame_step);
+  return count > 0 ? std::sqrt (sum / static_cast<double> (count)) : 0.0;
+}
+
+double
+separateFitGain (const AlignedInterval& interval, const std::vector<int>& first,
+                 const std::vector<RigidMotion>& first_motions, const std::vector<int>& second,
+                 const std::vector<RigidMotion>& second_motions, const std::vector<SurfaceProjection>& projections,
+                 int iterations, double max_shift, int frame_step)
+{
+  if (!interval.input || projections.size () != first_motions.size ())
+    return 0.0;
+  std::vector<int> both = first;
+  both.insert (both.end (), second.begin (), second.end ());
+  std::vector<RigidMotion> one = areaMotions (interval, both);
+  const Vertices& reference = interval.referenceMesh ().vertices ();
+  for (std::size_t f = 0; f < one.size (); ++f)
+    if (isFittedFrame (interval, f, frame_step))
+      one[f] = refineRigidMotionOnSurface (reference, both, one[f], (*interval.input)[interval.interval.begin + static_cast<int> (f)],
+                                           projections[f], iterations, max_shift);
+  const auto [own_first, count_first] = sumOfSquaredSurfaceDistances (interval, first, first_motions, projections, frame_step);
+  const auto [own_second, count_second] =
+      sumOfSquaredSurfaceDistances (interval, second, second_motions, projections, frame_step);
+  const auto [as_one, count] = sumOfSquaredSurfaceDistances (interval, both, one, projections, frame_step);
+  if (count == 0)
+    return 0.0;
+  return std::sqrt (std::max (0.0, (as_one - own_first - own_second) / static_cast<double> (count)));
 }
 
 }  // namespace kinematics

@@ -61,6 +61,9 @@ public:
   static constexpr double kDefaultOverlapFraction = 0.2;
   /** \brief Default smallest bend of a joint over an interval, degrees. */
   static constexpr double kDefaultMinimumBend = 8.0;
+  /** \brief Default of setMinimumFitGain () (fraction of the diagonal): off until its
+    * threshold is measured end to end (doc/kinematics.md). */
+  static constexpr double kDefaultMinimumFitGain = 0.0;
   /** \brief Default smallest range of a limb joint's bone angle over the sequence, degrees. */
   static constexpr double kDefaultMinimumArticulation = 8.0;
   /** \brief Default smallest number of intervals a joint (not a tip) is measured in. */
@@ -160,6 +163,22 @@ public:
   /** \brief The minimum bend (degrees). */
   double
   getMinimumBend () const { return minimum_bend_; }
+
+  /** \brief A joint of an interval whose neighbouring rigid areas, fitted to the input surfaces
+    * as one rigid body, lie on them within this of how they lie with their own motions
+    * (separateFitGain (), the RMS misfit left by ignoring the joint, fraction of the diagonal;
+    * default 0: off) is dropped there as setMinimumBend () drops a stiff one. Beyond the
+    * paper: between Step II's aligned frames a piece of one rigid segment can seem to turn by
+    * tens of degrees (the alignment bends a limb where the input does not), and a blend area of
+    * the trunk can seem to bend against its neighbours; the input surfaces tell. Only where
+    * joints are placed on the input (setFitPartsToInput ()) and Step II deformed the interval.
+    */
+  void
+  setMinimumFitGain (double fraction) { minimum_fit_gain_ = fraction; }
+
+  /** \brief The minimum fit gain (fraction of the diagonal). */
+  double
+  getMinimumFitGain () const { return minimum_fit_gain_; }
 
   /** \brief A joint of two bones, inside one limb or in line with its neighbours, whose bone
     * angle varies by less than this over the sequence is removed from the tree and its bones
@@ -267,6 +286,7 @@ private:
   double joint_match_distance_ = kDefaultJointMatchDistance;
   double coincident_joint_distance_ = kDefaultCoincidentJointDistance;
   double minimum_bend_ = kDefaultMinimumBend;
+  double minimum_fit_gain_ = kDefaultMinimumFitGain;
   double minimum_articulation_ = kDefaultMinimumArticulation;
   int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
   bool split_two_part_areas_ = true;
