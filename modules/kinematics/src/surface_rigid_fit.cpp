@@ -79,15 +79,16 @@ refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int
 
 namespace {
 
-/** The frames surfaceFitRms () reads, every \a frame_step-th: all but the reference frame, which
-  * is the aligned surface itself, not an input fitted to. */
+/** The frames separateFitGain () reads, every \a frame_step-th: all but the reference frame,
+  * which is the aligned surface itself, not an input fitted to. */
 bool
 isFittedFrame (const AlignedInterval& interval, std::size_t f, int frame_step)
 {
   return static_cast<int> (f) != interval.reference_frame - interval.interval.begin && f % frame_step == 0;
 }
 
-/** The sum of the squared distances of surfaceFitRms (), with their count. */
+/** The sum over the frames read of the squared distances from the area's reference vertices,
+  * moved by motions[f], to the input surface of frame f, with their count. */
 std::pair<double, Eigen::Index>
 sumOfSquaredSurfaceDistances (const AlignedInterval& interval, const std::vector<int>& vertices,
                               const std::vector<RigidMotion>& motions, const std::vector<SurfaceProjection>& projections,
@@ -115,15 +116,6 @@ sumOfSquaredSurfaceDistances (const AlignedInterval& interval, const std::vector
 }
 
 }  // namespace
-
-double
-surfaceFitRms (const AlignedInterval& interval, const std::vector<int>& vertices,
-               const std::vector<RigidMotion>& motions, const std::vector<SurfaceProjection>& projections,
-               int frame_step)
-{
-  const auto [sum, count] = sumOfSquaredSurfaceDistances (interval, vertices, motions, projections, frame_step);
-  return count > 0 ? std::sqrt (sum / static_cast<double> (count)) : 0.0;
-}
 
 double
 separateFitGain (const AlignedInterval& interval, const std::vector<int>& first,

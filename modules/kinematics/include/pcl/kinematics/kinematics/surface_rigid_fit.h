@@ -38,23 +38,13 @@ refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int
                           std::vector<RigidMotion> start, const std::vector<SurfaceProjection>& projections,
                           int iterations, double max_shift);
 
-/** \brief The root mean square, over every \a frame_step-th frame of an interval but its
-  * reference frame and over an area's vertices, of the distance from each reference vertex
-  * moved by motions[f] to the input surface of frame f (found by projections[f], built on
-  * AlignedInterval::input).
-  * \return 0 where the interval has no input or \a projections does not match it
-  */
-double
-surfaceFitRms (const AlignedInterval& interval, const std::vector<int>& vertices,
-               const std::vector<RigidMotion>& motions, const std::vector<SurfaceProjection>& projections,
-               int frame_step = 1);
-
 /** \brief How much better two rigid areas fit the input surfaces each with its own motions than
-  * both with one (beyond the paper): sqrt(max(0, e_one^2 - e_own^2)), where e_own is the
-  * surfaceFitRms () of the two areas moved by their own motions, and e_one that of both moved
-  * by one: areaMotions () of the union refined by refineRigidMotionOnSurface (). The noise of the
-  * input adds alike to both squares; what is left is the misfit that the articulation between
-  * the areas causes when it is ignored. Across a real joint it grows with the bend and the
+  * both with one (beyond the paper): sqrt(max(0, e_one^2 - e_own^2)), where e_own is the root
+  * mean square distance to the input surfaces (AlignedInterval::input, every \a frame_step-th
+  * frame but the reference) of the two areas' reference vertices moved by their own motions,
+  * and e_one that of both moved by one: areaMotions () of the union refined by
+  * refineRigidMotionOnSurface (). The noise of the input adds alike to both squares; what is
+  * left is the misfit that the articulation between the areas causes when it is ignored. Across a real joint it grows with the bend and the
   * parts' lengths; between two pieces of one segment that Step II's noise cut apart it is near
   * zero however far the aligned pieces seem to turn.
   * \param[in] first, second the two areas' reference vertices
