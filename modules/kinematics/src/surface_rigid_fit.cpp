@@ -59,28 +59,10 @@ refineRigidMotionOnSurface (const Vertices& reference, const std::vector<int>& p
   return motion;
 }
 
-std::vector<RigidMotion>
-refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int>& vertices,
-                          std::vector<RigidMotion> start, const std::vector<SurfaceProjection>& projections,
-                          int iterations, double max_shift)
-{
-  std::vector<RigidMotion> motions = std::move (start);
-  if (!interval.deformed || !interval.input || projections.size () != motions.size ())
-    return motions;
-  const Vertices& reference = interval.referenceMesh ().vertices ();
-  const int reference_index = interval.reference_frame - interval.interval.begin;
-  for (std::size_t f = 0; f < motions.size (); ++f)
-    if (static_cast<int> (f) != reference_index)
-      motions[f] = refineRigidMotionOnSurface (reference, vertices, motions[f],
-                                               (*interval.input)[interval.interval.begin + static_cast<int> (f)],
-                                               projections[f], iterations, max_shift);
-  return motions;
-}
-
 namespace {
 
-/** The frames separateFitGain () reads, every \a frame_step-th: all but the reference frame,
-  * which is the aligned surface itself, not an input fitted to. */
+/** The frames fitted and read, every \a frame_step-th: all but the reference frame, which is
+  * the aligned surface itself, not an input fitted to. */
 bool
 isFittedFrame (const AlignedInterval& interval, std::size_t f, int frame_step)
 {
@@ -117,6 +99,23 @@ sumOfSquaredSurfaceDistances (const AlignedInterval& interval, const std::vector
 
 }  // namespace
 
+std::vector<RigidMotion>
+refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int>& vertices,
+                          std::vector<RigidMotion> start, const std::vector<SurfaceProjection>& projections,
+                          int iterations, double max_shift, int frame_step)
+{
+  std::vector<RigidMotion> motions = std::move (start);
+  if (!interval.deformed || !interval.input || projections.size () != motions.size ())
+    return motions;
+  const Vertices& reference = interval.referenceMesh ().vertices ();
+  for (std::size_t f = 0; f < motions.size (); ++f)
+    if (isFittedFrame (interval, f, frame_step))
+      motions[f] = refineRigidMotionOnSurface (reference, vertices, motions[f],
+                                               (*interval.input)[interval.interval.begin + static_cast<int> (f)],
+                                               projections[f], iterations, max_shift);
+  return motions;
+}
+
 double
 separateFitGain (const AlignedInterval& interval, const std::vector<int>& first,
                  const std::vector<RigidMotion>& first_motions, const std::vector<int>& second,
@@ -127,19 +126,14 @@ separateFitGain (const AlignedInterval& interval, const std::vector<int>& first,
     return 0.0;
   std::vector<int> both = first;
   both.insert (both.end (), second.begin (), second.end ());
-  std::vector<RigidMotion> one = areaMotions (interval, both);
-  const Vertices& reference = interval.referenceMesh ().vertices ();
-  for (std::size_t f = 0; f < one.size (); ++f)
-    if (isFittedFrame (interval, f, frame_step))
-      one[f] = refineRigidMotionOnSurface (reference, both, one[f], (*interval.input)[interval.interval.begin + static_cast<int> (f)],
-                                           projections[f], iterations, max_shift);
-  const auto [own_first, count_first] = sumOfSquaredSurfaceDistances (interval, first, first_motions, projections, frame_step);
-  const auto [own_second, count_second] =
-      sumOfSquaredSurfaceDistances (interval, second, second_motions, projections, frame_step);
+  const std::vector<RigidMotion> one =
+      refineAreaMotionsOnInput (interval, both, areaMotions (interval, both), projections, iterations, max_shift, frame_step);
+  const double own = sumOfSquaredSurfaceDistances (interval, first, first_motions, projections, frame_step).first
+                     + sumOfSquaredSurfaceDistances (interval, second, second_motions, projections, frame_step).first;
   const auto [as_one, count] = sumOfSquaredSurfaceDistances (interval, both, one, projections, frame_step);
   if (count == 0)
     return 0.0;
-  return std::sqrt (std::max (0.0, (as_one - own_first - own_second) / static_cast<double> (count)));
+  return std::sqrt (std::max (0.0, (as_one - own) / static_cast<double> (count)));
 }
 
 }  // namespace kinematics

@@ -32,21 +32,23 @@ refineRigidMotionOnSurface (const Vertices& reference, const std::vector<int>& p
   * the reference frame; \a start unchanged where the interval was not deformed by Step II or
   * has no input.
   * \param[in] projections one SurfaceProjection per frame of the interval, on its input mesh
+  * \param[in] frame_step only every frame_step-th frame is refined; the others keep \a start
   */
 std::vector<RigidMotion>
 refineAreaMotionsOnInput (const AlignedInterval& interval, const std::vector<int>& vertices,
                           std::vector<RigidMotion> start, const std::vector<SurfaceProjection>& projections,
-                          int iterations, double max_shift);
+                          int iterations, double max_shift, int frame_step = 1);
 
 /** \brief How much better two rigid areas fit the input surfaces each with its own motions than
   * both with one (beyond the paper): sqrt(max(0, e_one^2 - e_own^2)), where e_own is the root
   * mean square distance to the input surfaces (AlignedInterval::input, every \a frame_step-th
   * frame but the reference) of the two areas' reference vertices moved by their own motions,
   * and e_one that of both moved by one: areaMotions () of the union refined by
-  * refineRigidMotionOnSurface (). The noise of the input adds alike to both squares; what is
-  * left is the misfit that the articulation between the areas causes when it is ignored. Across a real joint it grows with the bend and the
-  * parts' lengths; between two pieces of one segment that Step II's noise cut apart it is near
-  * zero however far the aligned pieces seem to turn.
+  * refineAreaMotionsOnInput (). The noise of the input adds alike to both squares; what is
+  * left is the misfit that the articulation between the areas causes when it is ignored.
+  * Across a real joint it grows with the bend and the parts' lengths; between two pieces of one
+  * segment that Step II's noise cut apart it is near zero however far the aligned pieces seem
+  * to turn.
   * \param[in] first, second the two areas' reference vertices
   * \param[in] first_motions, second_motions their refined motions (refineAreaMotionsOnInput ())
   * \param[in] projections as for refineAreaMotionsOnInput ()
