@@ -14,6 +14,8 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <memory>
 #include <vector>
 
 using namespace pcl::kinematics;
@@ -160,8 +162,8 @@ TEST (SeparateFitGain, ARigidInputGainsNothingHoweverTheAlignmentBendsIt)
 TEST (SeparateFitGain, ABendingInputGainsTheArticulationsMisfitWhateverTheNoise)
 {
   // Both sides 0.63 long, turning by up to 20 degrees against each other: one rigid motion of
-  // both leaves them centimetres off the surface (the tube is 2 long), far above the 3e-4 of
-  // the diagonal of the default threshold.
+  // both leaves them more than 0.01 off the surface (the tube is 2 long), far above the 3e-4 of
+  // the diagonal measured as a threshold in doc/kinematics.md.
   const double exact = gainAcrossTheHinge (tubeAlignedToInput (20.0, 20.0, 0.0));
   EXPECT_GT (exact, 0.01);
   // Noise of 0.004 in every coordinate puts each side's own fit about 0.004 off the surface;
