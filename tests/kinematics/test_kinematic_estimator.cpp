@@ -5,7 +5,6 @@
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
 
 #include "scenario.h"
-#include "tube.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -14,10 +13,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
-#include <limits>
-#include <memory>
 #include <random>
-#include <string>
 
 using namespace pcl::kinematics;
 using pcl::kinematics::testing::makeScenario;
@@ -324,87 +320,6 @@ TEST (KinematicEstimator, JointsMeasuredInOneIntervalOnlyAreDropped)
   }
   EXPECT_NO_THROW (kept.skeleton.validate ());
   EXPECT_THROW (structureWith (0), KinematicsException);
-}
-
-namespace tube = pcl::kinematics::testing;
-
-/** The tube's hinges at rings 26 and 53, each turning by up to 25 degrees, as two intervals of
-  * 24 frames. Step II's frames bend at both in both; the input of the second interval bends at
-  * the first hinge only, as where an alignment bends a limb that rests. */
-std::vector<AlignedInterval::ConstPtr>
-tubeRestingAtOneHingeInTheSecondInterval ()
-{
-  const Eigen::Vector3d axis = Eigen::Vector3d::UnitZ ();
-  const std::vector<tube::Hinge> both{{26, axis, 25.0}, {53, axis, 25.0}};
-  const std::vector<tube::Hinge> first_only{{26, axis, 25.0}, {53, axis, 0.0}};
-  const AlignedInterval input_first = tube::hingedTube (both, 0.0, 24, 3);
-  const AlignedInterval input_second = tube::hingedTube (first_only, 0.0, 24, 4);
-  std::vector<TriangleMesh> input_frames;
-  for (const MeshSequence* frames : {&input_first.frames, &input_second.frames})
-    for (int f = 0; f < frames->size (); ++f)
-      input_frames.push_back ((*frames)[f]);
-  const auto input = std::make_shared<const MeshSequence> (std::move (input_frames));
-
-  std::vector<AlignedInterval::ConstPtr> intervals;
-  for (int i = 0; i < 2; ++i)
-  {
-    auto interval = std::make_shared<AlignedInterval> (tube::hingedTube (both, 0.0, 24, 5 + i));
-    interval->interval = Interval{24 * i, 24 * i + 23};
-    interval->reference_frame = 24 * i;
-    interval->input = input;
-    interval->deformed = true;
-    for (int end : {tube::tubeVertex (0, 0), tube::tubeVertex (tube::kAlong - 1, 0)})
-      interval->leaves.push_back (Leaf{end, std::vector<int> (24, end)});
-    intervals.push_back (interval);
-  }
-  return intervals;
-}
-
-/** The interior joint of \a structure nearest to x = \a x on the tube's axis in frame 0. */
-int
-interiorJointNearest (const KinematicStructure& structure, double x, double& distance)
-{
-  int nearest = -1;
-  distance = std::numeric_limits<double>::infinity ();
-  for (int j = 0; j < structure.measured.jointCount (); ++j)
-    if (!structure.is_tip[j] && structure.measured.positions[0][j])
-    {
-      const double d = (*structure.measured.positions[0][j] - Eigen::Vector3d (x, 0.0, 0.0)).norm ();
-      if (d < distance)
-      {
-        distance = d;
-        nearest = j;
-      }
-    }
-  return nearest;
-}
-
-// A joint whose rigid neighbours fit the input as one body in an interval (setMinimumFitGain)
-// is not placed there, but it was found there: with two intervals and a minimum of two, the
-// hinge the input rests at in the second interval is kept, though measured in the first only.
-TEST (KinematicEstimator, AJointThatRestsOnTheInputInOneIntervalStillCountsAsSeenThere)
-{
-  const KinematicStructure structure =
-      estimateStructure (tubeRestingAtOneHingeInTheSecondInterval (), [] (KinematicEstimator& e) {
-        e.setMinimumFitGain (3e-4);
-        e.setMinimumIntervalsSeen (2);
-      });
-  EXPECT_EQ (interiorJointCount (structure), 2);
-  // Within 2.5% of the diagonal (the tube is 2 long) of each hinge.
-  double distance = 0.0;
-  const int bending = interiorJointNearest (structure, tube::ringX (26), distance);
-  EXPECT_LT (distance, 0.05);
-  const int resting = interiorJointNearest (structure, tube::ringX (53), distance);
-  EXPECT_LT (distance, 0.05);
-  ASSERT_NE (bending, resting);
-  for (int f : {0, 23, 24, 47})
-    EXPECT_TRUE (structure.measured.positions[f][bending].has_value ()) << "frame " << f;
-  for (int f : {0, 23})
-    EXPECT_TRUE (structure.measured.positions[f][resting].has_value ()) << "frame " << f;
-  for (int f : {24, 47})
-    EXPECT_FALSE (structure.measured.positions[f][resting].has_value ()) << "frame " << f;
-  for (const std::string& warning : structure.warnings)
-    EXPECT_EQ (warning.find ("fewer than"), std::string::npos) << warning;
 }
 
 TEST (KinematicEstimator, RejectsBadInputSayingWhatIsWrong)

@@ -63,12 +63,6 @@ struct PartialStructure
   std::vector<std::pair<int, int>> bones;
   /** Every joint bent less than the minimum bend, and all were kept (removeStiffJoints). */
   bool all_stiff = false;
-  /** Joints that bend between Step II's frames but not on the input surfaces (LocalJoint::
-    * fit_gain below the minimum), removed by removeStiffJoints (). They take part in
-    * identifyJoints () and count as seen by dropJointsSeenInFewIntervals (): the joint was
-    * found here, only not bent enough to place, and a real joint that rests in one interval
-    * must not lose the intervals it bends in. */
-  std::vector<LocalJoint> unbent;
 };
 
 /** Area-weighted centroid of \a vertices in every frame of \a interval (section 6.3.1: a joint
@@ -281,9 +275,6 @@ removeStiffJoints (PartialStructure& partial, std::vector<std::vector<int>>& joi
   partial.all_stiff = !stiff.empty () && std::all_of (stiff.begin (), stiff.end (), [] (bool b) { return b; });
   if (partial.all_stiff)
     return;
-  for (const LocalJoint& joint : partial.joints)
-    if (joint.bend >= min_bend && joint.fit_gain < min_fit_gain)
-      partial.unbent.push_back (joint);
   for (SurfaceArea& area : areas)
     if (area.joint >= 0 && stiff[area.joint])
       area.kind = AreaKind::Rigid;
@@ -535,18 +526,25 @@ struct GlobalJoint
   Eigen::Vector3d last_position = Eigen::Vector3d::Zero ();
 };
 
-/** Identifies each of \a joints (of the interval starting at \a begin) with a joint of the
-  * earlier intervals not yet \a taken, nearest first, or makes it a new one (identifyJoints ()). */
+/** Section 6.3.2's integration across intervals: each joint of \a partial (interval starting
+  * at \a begin) is identified with a joint of the earlier intervals, each at most once, nearest
+  * first; the others become new joints. Fills LocalJoint::global.
+  * - A tip is the tip of its cone's track: Step III.i matched the cones across the boundary.
+  * - Another joint is the joint of the same kind whose last known position is within \a radius
+  *   of its position at the interval's first frame, or (beyond the paper) which lies on a cone
+  *   of the same track within \a radius of the same geodesic distance from the leaf. The
+  *   second holds however far the body moved between the intervals: a contact interval that
+  *   misses a joint leaves a gap of many frames between the two that measured it. */
 void
-identifyWithEarlierJoints (std::vector<LocalJoint>& joints, int begin, double radius, std::vector<GlobalJoint>& global,
-                           std::vector<bool>& taken)
+identifyJoints (PartialStructure& partial, int begin, double radius, std::vector<GlobalJoint>& global)
 {
   struct Candidate
   {
     double distance;
     int local, global;
   };
-  for (LocalJoint& joint : joints)
+  std::vector<bool> taken (global.size (), false);
+  for (LocalJoint& joint : partial.joints)
     for (std::size_t g = 0; g < global.size () && joint.tip && joint.track >= 0; ++g)
       if (global[g].tip && global[g].track == joint.track && !taken[g])
       {
@@ -554,9 +552,9 @@ identifyWithEarlierJoints (std::vector<LocalJoint>& joints, int begin, double ra
         taken[g] = true;
       }
   std::vector<Candidate> candidates;
-  for (std::size_t l = 0; l < joints.size (); ++l)
+  for (std::size_t l = 0; l < partial.joints.size (); ++l)
   {
-    const LocalJoint& joint = joints[l];
+    const LocalJoint& joint = partial.joints[l];
     for (std::size_t g = 0; g < global.size (); ++g)
     {
       if (global[g].tip != joint.tip || global[g].last_frame >= begin || joint.global >= 0)
@@ -571,18 +569,17 @@ identifyWithEarlierJoints (std::vector<LocalJoint>& joints, int begin, double ra
   std::sort (candidates.begin (), candidates.end (),
              [] (const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
   for (const Candidate& c : candidates)
-    if (joints[c.local].global < 0 && !taken[c.global])
+    if (partial.joints[c.local].global < 0 && !taken[c.global])
     {
-      joints[c.local].global = c.global;
+      partial.joints[c.local].global = c.global;
       taken[c.global] = true;
     }
-  for (LocalJoint& joint : joints)
+  for (LocalJoint& joint : partial.joints)
   {
     if (joint.global < 0)
     {
       joint.global = static_cast<int> (global.size ());
       global.push_back ({joint.tip});
-      taken.push_back (true);
     }
     GlobalJoint& g = global[joint.global];
     g.track = joint.track;
@@ -592,69 +589,32 @@ identifyWithEarlierJoints (std::vector<LocalJoint>& joints, int begin, double ra
   }
 }
 
-/** Section 6.3.2's integration across intervals: each joint of \a partial (interval starting
-  * at \a begin) is identified with a joint of the earlier intervals, each at most once, nearest
-  * first; the others become new joints. Fills LocalJoint::global.
-  * - A tip is the tip of its cone's track: Step III.i matched the cones across the boundary.
-  * - Another joint is the joint of the same kind whose last known position is within \a radius
-  *   of its position at the interval's first frame, or (beyond the paper) which lies on a cone
-  *   of the same track within \a radius of the same geodesic distance from the leaf. The
-  *   second holds however far the body moved between the intervals: a contact interval that
-  *   misses a joint leaves a gap of many frames between the two that measured it.
-  * The unbent joints (PartialStructure::unbent) come after the measured ones, so that they never
-  * take a joint from them. */
-void
-identifyJoints (PartialStructure& partial, int begin, double radius, std::vector<GlobalJoint>& global)
-{
-  std::vector<bool> taken (global.size (), false);
-  identifyWithEarlierJoints (partial.joints, begin, radius, global, taken);
-  identifyWithEarlierJoints (partial.unbent, begin, radius, global, taken);
-}
-
 /** Drops, from every interval's \a partials, the (non-tip) joints of the whole sequence that
-  * fewer than \a min_seen intervals found (measured, or unbent: PartialStructure::unbent), and
-  * renumbers \a global. Contact cuts a sequence into short intervals whose own non-rigid areas,
-  * unpaired with any other interval's, are mostly noise; a joint the body really has bends, and
-  * is found, in most intervals. Their non-rigid areas keep their kind and lose their joint
-  * (SurfaceArea::joint -1). A joint no interval measured (only unbent) is always dropped: it
-  * has no position. When the rule would leave no joint but the tips, every measured joint is
-  * kept and false is returned. */
+  * fewer than \a min_seen intervals measured, and renumbers \a global. Contact cuts a sequence
+  * into short intervals whose own non-rigid areas, unpaired with any other interval's, are
+  * mostly noise; a joint the body really has bends, and is found, in most intervals. Their
+  * non-rigid areas keep their kind and lose their joint (SurfaceArea::joint -1). When that
+  * would leave no joint but the tips, every joint is kept and false is returned. */
 bool
 dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vector<IntervalSegmentation>& segmentations,
                               std::vector<GlobalJoint>& global, int min_seen)
 {
-  std::vector<int> measured (global.size (), 0);
   std::vector<int> seen (global.size (), 0);
   for (const PartialStructure& partial : partials)
-  {
     for (const LocalJoint& joint : partial.joints)
-      ++measured[joint.global];
-    for (const LocalJoint& joint : partial.unbent)
       ++seen[joint.global];
-  }
-  std::vector<bool> keep (global.size ());
-  bool kept_a_joint = false, dropped_a_joint = false;
-  for (std::size_t g = 0; g < global.size (); ++g)
-  {
-    keep[g] = measured[g] > 0 && (global[g].tip || measured[g] + seen[g] >= min_seen);
-    kept_a_joint = kept_a_joint || (keep[g] && !global[g].tip);
-    dropped_a_joint = dropped_a_joint || (!keep[g] && measured[g] > 0);
-  }
-  const bool rule_applied = kept_a_joint || !dropped_a_joint;
-  if (!rule_applied)
-    for (std::size_t g = 0; g < global.size (); ++g)
-      keep[g] = measured[g] > 0;
-  if (std::all_of (keep.begin (), keep.end (), [] (bool k) { return k; }))
-    return rule_applied;
-
   std::vector<int> new_global (global.size (), -1);
   std::vector<GlobalJoint> kept;
   for (std::size_t g = 0; g < global.size (); ++g)
-    if (keep[g])
+    if (global[g].tip || seen[g] >= min_seen)
     {
       new_global[g] = static_cast<int> (kept.size ());
       kept.push_back (global[g]);
     }
+  if (kept.size () == global.size ())
+    return true;
+  if (std::all_of (kept.begin (), kept.end (), [] (const GlobalJoint& g) { return g.tip; }))
+    return false;
   for (std::size_t i = 0; i < partials.size (); ++i)
   {
     std::vector<bool> drop;
@@ -663,14 +623,12 @@ dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vect
     const std::vector<int> renumbered = contractJoints (partials[i], drop);
     for (LocalJoint& joint : partials[i].joints)
       joint.global = new_global[joint.global];
-    for (LocalJoint& joint : partials[i].unbent)
-      joint.global = new_global[joint.global];
     for (SurfaceArea& area : segmentations[i].areas)
       if (area.joint >= 0)
         area.joint = renumbered[area.joint];
   }
   global = std::move (kept);
-  return rule_applied;
+  return true;
 }
 
 /** Where the candidate bones leave the joints in several groups (a body part whose joints no
