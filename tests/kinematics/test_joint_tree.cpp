@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <random>
+#include <utility>
 
 using namespace pcl::kinematics;
 
@@ -20,13 +23,29 @@ TEST (JointTree, LengthVariationIsZeroForARigidLinkAndSkipsUnknownFrames)
     tracks[f][1] = Eigen::Vector3d (std::cos (f), std::sin (f), 0.0);
   }
   EXPECT_NEAR (lengthVariation (tracks, 0, 1), 0.0, 1e-12);
-  tracks[2][1] = Eigen::Vector3d (3.0, 0.0, 0.0);  // lengths 1, 1, 3, 1: std sqrt(0.75), mean 1.5
-  EXPECT_NEAR (lengthVariation (tracks, 0, 1), std::sqrt (0.75) / 1.5, 1e-12);
+  tracks[2][1] = Eigen::Vector3d (3.0, 0.0, 0.0);  // lengths 1, 1, 3, 1: std sqrt(0.75)
+  EXPECT_NEAR (lengthVariation (tracks, 0, 1), std::sqrt (0.75), 1e-12);
   tracks[2][1].reset ();
   EXPECT_NEAR (lengthVariation (tracks, 0, 1), 0.0, 1e-12);
   for (int f = 1; f < 4; ++f)
     tracks[f][1].reset ();
   EXPECT_TRUE (std::isinf (lengthVariation (tracks, 0, 1)));
+}
+
+// Joints of one rigid part, measured with the same error: the link between neighbours weighs
+// what the link across the whole part does, so the tree has no reason to prefer the long one.
+TEST (JointTree, LengthVariationDoesNotFavourLongLinks)
+{
+  std::mt19937 random (91);
+  std::normal_distribution<double> error (0.0, 0.01);
+  // Joints 0, 1, 2 along a bar at x = 0, 0.2 and 1, each measured with its own error along x.
+  JointTracks tracks (2000, std::vector<Skeleton::Position> (3));
+  for (auto& frame : tracks)
+    for (int j = 0; j < 3; ++j)
+      frame[j] = Eigen::Vector3d (std::array<double, 3>{0.0, 0.2, 1.0}[j] + error (random), 0.0, 0.0);
+  // Each link's length varies by the two ends' errors: 0.01 * sqrt (2), within 5% over 2,000 frames.
+  for (const auto& [a, b] : {std::pair<int, int>{0, 1}, {1, 2}, {0, 2}})
+    EXPECT_NEAR (lengthVariation (tracks, a, b), 0.01 * std::sqrt (2.0), 0.05 * 0.01 * std::sqrt (2.0)) << a << "-" << b;
 }
 
 TEST (JointTree, RecoversAGeneratedBodysTreeFromAllPairsOfNeighbours)

@@ -26,14 +26,12 @@ lengthVariation (const JointTracks& tracks, int a, int b)
   if (lengths.size () < 2)
     return std::numeric_limits<double>::infinity ();
   const double mean = std::accumulate (lengths.begin (), lengths.end (), 0.0) / lengths.size ();
-  if (mean <= 0.0)
-    return std::numeric_limits<double>::infinity ();
   // Two passes: a rigid link's variation must come out as (nearly) zero, not as the rounding
   // error of E[l^2] - E[l]^2.
   double variance = 0.0;
   for (double length : lengths)
     variance += (length - mean) * (length - mean);
-  return std::sqrt (variance / lengths.size ()) / mean;
+  return std::sqrt (variance / lengths.size ());
 }
 
 double

@@ -12,8 +12,13 @@ namespace kinematics {
 using JointTracks = std::vector<std::vector<Skeleton::Position>>;
 
 /** \brief How much the distance between joints \a a and \a b varies over the frames where
-  * both are known: its standard deviation divided by its mean (0 for a rigid link). Infinite
-  * when they are known together in fewer than two frames.
+  * both are known: its standard deviation, in the units of the positions (0 for a rigid
+  * link). Infinite when they are known together in fewer than two frames.
+  *
+  * Not divided by the mean length: a measured joint is off by about the same distance whatever
+  * its bones, so a relative variation makes a long link look steadier than a short one of the
+  * same part, and the tree takes links that cross a rigid part from end to end (the crane's
+  * trunk, the horse's belly; doc/kinematics.md, "The tree's weights").
   */
 double
 lengthVariation (const JointTracks& tracks, int a, int b);
