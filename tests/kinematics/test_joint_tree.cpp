@@ -39,10 +39,11 @@ TEST (JointTree, LengthVariationDoesNotFavourLongLinks)
   std::mt19937 random (91);
   std::normal_distribution<double> error (0.0, 0.01);
   // Joints 0, 1, 2 along a bar at x = 0, 0.2 and 1, each measured with its own error along x.
+  const std::array<double, 3> along{0.0, 0.2, 1.0};
   JointTracks tracks (2000, std::vector<Skeleton::Position> (3));
   for (auto& frame : tracks)
     for (int j = 0; j < 3; ++j)
-      frame[j] = Eigen::Vector3d (std::array<double, 3>{0.0, 0.2, 1.0}[j] + error (random), 0.0, 0.0);
+      frame[j] = Eigen::Vector3d (along[j] + error (random), 0.0, 0.0);
   // Each link's length varies by the two ends' errors: 0.01 * sqrt (2), within 5% over 2,000 frames.
   for (const auto& [a, b] : {std::pair<int, int>{0, 1}, {1, 2}, {0, 2}})
     EXPECT_NEAR (lengthVariation (tracks, a, b), 0.01 * std::sqrt (2.0), 0.05 * 0.01 * std::sqrt (2.0)) << a << "-" << b;
