@@ -62,7 +62,7 @@ public:
   /** \brief Default smallest bend of a joint over an interval, degrees. */
   static constexpr double kDefaultMinimumBend = 8.0;
   /** \brief Default of setMinimumFitGain () (fraction of the diagonal): off, as 3e-4 raises
-    * precision but costs a body in contact recall (doc/kinematics.md). */
+    * precision but costs the humans some recall and Step III about 2 s (doc/kinematics.md). */
   static constexpr double kDefaultMinimumFitGain = 0.0;
   /** \brief Default smallest range of a limb joint's bone angle over the sequence, degrees. */
   static constexpr double kDefaultMinimumArticulation = 8.0;
