@@ -1,3 +1,4 @@
+#include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/kinematics/joint_area_split.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/rigid_motion.h>
@@ -8,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include <utility>
 #include <vector>
 
 namespace pcl {
@@ -79,6 +81,44 @@ TEST (JointAreaSplit, AnAreaWithTwoHingesBecomesTwoJointsAtTheHinges)
     EXPECT_EQ (segmentation.areas[1].vertices.size (), 6u * kAround);
     EXPECT_EQ (segmentation.areas[5].vertices.size (), 6u * kAround);
   }
+}
+
+TEST (JointAreaSplit, AnAreaWithThreeHingesBecomesThreeJoints)
+{
+  // Three hinges in the 16 rings of the middle joint area, one in each of its first, third
+  // and fifth fifths, as a tail's joints in one area.
+  const std::vector<std::pair<double, Eigen::Vector3d>> hinges{
+      {35.8, kFirstAxis}, {42.0, kSecondAxis}, {48.2, Eigen::Vector3d::UnitZ ()}};
+  const AlignedInterval interval = hingedTube ({{17.0, Eigen::Vector3d::UnitZ (), 30.0},
+                                               {hinges[0].first, hinges[0].second, 35.0},
+                                               {hinges[1].first, hinges[1].second, 40.0},
+                                               {hinges[2].first, hinges[2].second, 35.0},
+                                               {67.0, Eigen::Vector3d::UnitZ (), 30.0}},
+                                              1e-3, 24, 11);
+  IntervalSegmentation segmentation = ringAreas (interval, kCuts, true);
+  ASSERT_EQ (splitCompoundJointAreas (interval, segmentation), 1);
+  ASSERT_EQ (segmentation.areas.size (), kCuts.size () + 3);
+  // From the first side: the old area, then the new ones in order, non-rigid and rigid in turn.
+  const std::vector<const SurfaceArea*> bands{&segmentation.areas[3], &segmentation.areas[7], &segmentation.areas[8],
+                                              &segmentation.areas[9], &segmentation.areas[10]};
+  for (std::size_t k = 0; k < bands.size (); ++k)
+    EXPECT_EQ (bands[k]->kind, k % 2 == 0 ? AreaKind::NonRigid : AreaKind::Rigid) << "band " << k;
+  // Each hinge is the pivot of the rigid pieces on either side of it, within a ring of its axis.
+  const std::vector<const SurfaceArea*> chain{&segmentation.areas[2], bands[1], bands[3], &segmentation.areas[4]};
+  for (std::size_t h = 0; h < hinges.size (); ++h)
+    EXPECT_LT (distanceFromAxis (pivotBetween (interval, *chain[h], *chain[h + 1]), hinges[h].first, hinges[h].second),
+               kSpacing)
+        << "hinge at ring " << hinges[h].first;
+
+  // Split into at most two joints, as the version before did, the area is not a chain of two
+  // bones (its middle third holds the middle hinge).
+  JointAreaSplitSettings two;
+  two.max_joints = 2;
+  IntervalSegmentation unsplit = ringAreas (interval, kCuts, true);
+  EXPECT_EQ (splitCompoundJointAreas (interval, unsplit, two), 0);
+  JointAreaSplitSettings four;
+  four.max_joints = 4;
+  EXPECT_THROW (splitCompoundJointAreas (interval, unsplit, four), KinematicsException);
 }
 
 TEST (JointAreaSplit, AnAreaWithOneHingeIsLeftAlone)

@@ -2,6 +2,7 @@
 
 #include "area_adjacency.h"
 
+#include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/common/statistics.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/rigid_motion.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace pcl {
@@ -40,28 +42,23 @@ distancesTo (const TriangleMesh& reference, const std::vector<int>& vertices, co
   return distances;
 }
 
-/** The vertices of an area divided by where they lie between its two sides. */
-struct Thirds
-{
-  std::vector<int> near_first, middle, near_second;
-};
-
-/** Splits \a vertices by t = d_first / (d_first + d_second), their distances in the reference to
-  * the nearest vertex of either side: below 1/3, up to 2/3, above. */
-Thirds
-thirdsBetween (const TriangleMesh& reference, const std::vector<int>& vertices, const std::vector<int>& first,
-               const std::vector<int>& second)
+/** Splits \a vertices into \a count bands by t = d_first / (d_first + d_second), their distances
+  * in the reference to the nearest vertex of either side: band k holds k / count <= t <
+  * (k + 1) / count, the last also t = 1. */
+std::vector<std::vector<int>>
+bandsBetween (const TriangleMesh& reference, const std::vector<int>& vertices, const std::vector<int>& first,
+              const std::vector<int>& second, int count)
 {
   const std::vector<double> to_first = distancesTo (reference, vertices, first);
   const std::vector<double> to_second = distancesTo (reference, vertices, second);
-  Thirds thirds;
+  std::vector<std::vector<int>> bands (static_cast<std::size_t> (count));
   for (std::size_t i = 0; i < vertices.size (); ++i)
   {
     const double sum = to_first[i] + to_second[i];
     const double t = sum > 0.0 ? to_first[i] / sum : 0.5;
-    (t < 1.0 / 3.0 ? thirds.near_first : t <= 2.0 / 3.0 ? thirds.middle : thirds.near_second).push_back (vertices[i]);
+    bands[static_cast<std::size_t> (std::min (count - 1, static_cast<int> (t * count)))].push_back (vertices[i]);
   }
-  return thirds;
+  return bands;
 }
 
 /** A non-rigid area and the two rigid neighbours one pivot serves worst. */
@@ -72,41 +69,82 @@ struct Candidate
   double residual = -1.0;
 };
 
-/** Whether the middle of an area between parts moving by \a first and \a second is a bone of
-  * its own: it shares a pivot with each side far better than the sides share one
-  * (\a residual), and turns against both. */
+/** Whether \a chain (the first side, the rigid bands in order, the second side) is a chain of
+  * bones: each link shares a pivot with the next far better than the two sides share one
+  * (\a residual), and turns against it. */
 bool
-middleIsABone (const Motions& first, const Motions& middle, const Motions& second, double residual,
-               const JointAreaSplitSettings& settings)
+isAChainOfBones (const std::vector<Motions>& chain, double residual, const JointAreaSplitSettings& settings)
 {
   const double limit = settings.max_residual_ratio * residual;
-  return leastPivotResidual (first, middle) <= limit && leastPivotResidual (middle, second) <= limit
-         && relativeTurn (first, middle) >= settings.min_bend && relativeTurn (middle, second) >= settings.min_bend;
+  for (std::size_t k = 0; k + 1 < chain.size (); ++k)
+    if (leastPivotResidual (chain[k], chain[k + 1]) > limit || relativeTurn (chain[k], chain[k + 1]) < settings.min_bend)
+      return false;
+  return true;
 }
 
-/** Replaces area \a index of \a segmentation by its first third; the middle (rigid) and the
-  * second third (non-rigid) become new areas of the same chain. */
+/** The bands (bandsBetween ()) of \a joints joints of the area between \a first and \a second,
+  * when they make one: every rigid band (the odd ones) large enough to fix a motion, every
+  * non-rigid band (the even ones) non-empty, and the rigid bands a chain of bones between the
+  * sides. Empty otherwise. */
+std::vector<std::vector<int>>
+splitIntoJoints (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<int>& first,
+                 const Motions& first_motions, const std::vector<int>& second, const Motions& second_motions,
+                 int joints, double residual, const JointAreaSplitSettings& settings)
+{
+  std::vector<std::vector<int>> bands = bandsBetween (interval.referenceMesh (), vertices, first, second, 2 * joints - 1);
+  std::vector<Motions> chain{first_motions};
+  for (std::size_t k = 0; k < bands.size (); ++k)
+  {
+    if (k % 2 == 0 && bands[k].empty ())
+      return {};
+    if (k % 2 == 1)
+    {
+      if (bands[k].size () < static_cast<std::size_t> (settings.min_vertices))
+        return {};
+      chain.push_back (areaMotions (interval, bands[k]));
+    }
+  }
+  chain.push_back (second_motions);
+  if (!isAChainOfBones (chain, residual, settings))
+    return {};
+  // Three joints only where two would not do: the middle third, the bone of a two-joint split,
+  // must bend between its halves. (An area of two hinges passes the chain test as three too,
+  // when its second fifth straddles the first hinge.)
+  if (joints == 3)
+  {
+    const std::vector<std::vector<int>> sixths = bandsBetween (interval.referenceMesh (), vertices, first, second, 6);
+    if (sixths[2].size () < static_cast<std::size_t> (settings.min_vertices)
+        || sixths[3].size () < static_cast<std::size_t> (settings.min_vertices)
+        || relativeTurn (areaMotions (interval, sixths[2]), areaMotions (interval, sixths[3])) < settings.min_bend)
+      return {};
+  }
+  return bands;
+}
+
+/** Replaces area \a index of \a segmentation by its first band; the others become new areas of
+  * the same chain, rigid and non-rigid in turn. */
 void
-replaceByThirds (IntervalSegmentation& segmentation, std::size_t index, Thirds thirds)
+replaceByBands (IntervalSegmentation& segmentation, std::size_t index, std::vector<std::vector<int>> bands)
 {
   std::vector<SurfaceArea>& areas = segmentation.areas;
-  SurfaceArea middle = areas[index];
-  middle.label = static_cast<int> (areas.size ());
-  middle.kind = AreaKind::Rigid;
-  middle.vertices = std::move (thirds.middle);
-  SurfaceArea second = areas[index];
-  second.label = middle.label + 1;
-  second.vertices = std::move (thirds.near_second);
   const int old_label = areas[index].label;
-  areas[index].vertices = std::move (thirds.near_first);
-  // Only the vertices the area labelled change label: a vertex it shares with another
-  // non-rigid area keeps that one's (labelVertices' rule).
-  for (const SurfaceArea* area : {&middle, &second})
-    for (int v : area->vertices)
+  std::vector<SurfaceArea> pieces;
+  for (std::size_t k = 1; k < bands.size (); ++k)
+  {
+    SurfaceArea piece = areas[index];
+    piece.label = static_cast<int> (areas.size () + pieces.size ());
+    piece.kind = k % 2 == 1 ? AreaKind::Rigid : AreaKind::NonRigid;
+    piece.vertices = std::move (bands[k]);
+    // Only the vertices the area labelled change label: a vertex it shares with another
+    // non-rigid area keeps that one's (labelVertices' rule).
+    for (int v : piece.vertices)
       if (segmentation.labels[v] == old_label)
-        segmentation.labels[v] = area->label;
-  areas.push_back (std::move (middle));
-  areas.push_back (std::move (second));
+        segmentation.labels[v] = piece.label;
+    pieces.push_back (std::move (piece));
+  }
+  areas[index].vertices = std::move (bands.front ());
+  for (SurfaceArea& piece : pieces)
+    areas.push_back (std::move (piece));
 }
 
 }  // namespace
@@ -115,6 +153,9 @@ int
 splitCompoundJointAreas (const AlignedInterval& interval, IntervalSegmentation& segmentation,
                          const JointAreaSplitSettings& settings)
 {
+  if (settings.max_joints < 2 || settings.max_joints > 3)
+    throw KinematicsException ("joint area split: an area is split into 2 or 3 joints, not "
+                               + std::to_string (settings.max_joints));
   const TriangleMesh& reference = interval.referenceMesh ();
   std::vector<SurfaceArea>& areas = segmentation.areas;
   // Rigid neighbours large enough to fix a motion (labels are indices into the areas).
@@ -171,15 +212,20 @@ splitCompoundJointAreas (const AlignedInterval& interval, IntervalSegmentation& 
   {
     if (candidate.residual <= settings.min_residual_factor * typical)
       continue;
-    Thirds thirds = thirdsBetween (reference, areas[candidate.area].vertices, areas[candidate.first].vertices,
-                                   areas[candidate.second].vertices);
-    if (thirds.middle.size () < static_cast<std::size_t> (settings.min_vertices) || thirds.near_first.empty ()
-        || thirds.near_second.empty ()
-        || !middleIsABone (motions_of (candidate.first), areaMotions (interval, thirds.middle),
-                           motions_of (candidate.second), candidate.residual, settings))
-      continue;
-    replaceByThirds (segmentation, candidate.area, std::move (thirds));
-    ++splits;
+    // The most joints first: an area of three joints also passes as two, with a rigid middle
+    // where the middle joint is (a tail's joints 7% of the diagonal apart).
+    for (int joints = settings.max_joints; joints >= 2; --joints)
+    {
+      std::vector<std::vector<int>> bands =
+          splitIntoJoints (interval, areas[candidate.area].vertices, areas[candidate.first].vertices,
+                           motions_of (candidate.first), areas[candidate.second].vertices, motions_of (candidate.second),
+                           joints, candidate.residual, settings);
+      if (bands.empty ())
+        continue;
+      replaceByBands (segmentation, candidate.area, std::move (bands));
+      ++splits;
+      break;
+    }
   }
   return splits;
 }

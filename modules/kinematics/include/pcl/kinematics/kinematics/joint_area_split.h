@@ -23,14 +23,18 @@ struct JointAreaSplitSettings
     * against the alignment noise).
     */
   int min_vertices = 15;
-  /** \brief Both joints must bend by at least this much (radians, as relativeTurn and a
+  /** \brief Every new joint must bend by at least this much (radians, as relativeTurn and a
     * joint's bend).
     */
   double min_bend = 8.0 * 3.14159265358979323846 / 180.0;
+  /** \brief The most joints one area is split into: 3 (a tail's joints 7% of the diagonal
+    * apart share one area) or 2 (the version before).
+    */
+  int max_joints = 3;
 };
 
-/** \brief Beyond the paper: splits each non-rigid area that holds two joints into a non-rigid
-  * area, a rigid middle and a second non-rigid area.
+/** \brief Beyond the paper: splits each non-rigid area that holds two or three joints into
+  * non-rigid and rigid bands in turn, one non-rigid band per joint.
   *
   * Why: where the bone between two joints is short (a quadruped's upper arm, a tail segment),
   * the skin blends of the two joints meet, no annulus between them is rigid, and the
@@ -40,14 +44,18 @@ struct JointAreaSplitSettings
   *
   * The test is the pivot itself: the two rigid neighbours that one point serves worst (the
   * largest pivotResidual) are taken as the two sides; the area's vertices are ordered by
-  * t = d_a / (d_a + d_b), their distances to either side in the reference; the middle third
-  * (1/3 <= t <= 2/3) is fitted with one motion. The area is split when that motion and each
-  * side share a pivot far better than the two sides do (JointAreaSplitSettings), and both new
-  * joints bend.
+  * t = d_a / (d_a + d_b), their distances to either side in the reference. For n joints the
+  * range of t is cut into 2n - 1 equal bands, and each odd band (the middle third for two
+  * joints; the second and fourth fifths for three) is fitted with one motion. The area is
+  * split when each of these motions shares a pivot with its neighbours in the chain far better
+  * than the two sides do (JointAreaSplitSettings), and every new joint bends. Three joints are
+  * tried first (up to max_joints): an area of three also passes as two, with a rigid middle
+  * where the middle joint is. They are taken only where that middle third bends between its
+  * halves, as an area of two hinges can pass as three.
   * \param[in] interval Step II's interval whose reference mesh \a segmentation labels
-  * \param[in,out] segmentation its areas; a split area keeps the side of its first
-  *                neighbour, the middle and the other side become new areas (labels after the
-  *                existing ones, the same chain, SurfaceArea::joint -1)
+  * \param[in,out] segmentation its areas; a split area keeps the band next to its first
+  *                neighbour, the other bands become new areas (labels after the existing
+  *                ones, the same chain, SurfaceArea::joint -1)
   * \param[in] settings when to split
   * \return the number of areas split
   */
