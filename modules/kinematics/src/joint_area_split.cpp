@@ -42,22 +42,31 @@ distancesTo (const TriangleMesh& reference, const std::vector<int>& vertices, co
   return distances;
 }
 
-/** Splits \a vertices into \a count bands by t = d_first / (d_first + d_second), their distances
-  * in the reference to the nearest vertex of either side: band k holds k / count <= t <
-  * (k + 1) / count, the last also t = 1. */
-std::vector<std::vector<int>>
-bandsBetween (const TriangleMesh& reference, const std::vector<int>& vertices, const std::vector<int>& first,
-              const std::vector<int>& second, int count)
+/** Where each of \a vertices lies between the two sides: t = d_first / (d_first + d_second), its
+  * distances in the reference to the nearest vertex of either side (0 at the first). */
+std::vector<double>
+placesBetween (const TriangleMesh& reference, const std::vector<int>& vertices, const std::vector<int>& first,
+               const std::vector<int>& second)
 {
   const std::vector<double> to_first = distancesTo (reference, vertices, first);
   const std::vector<double> to_second = distancesTo (reference, vertices, second);
-  std::vector<std::vector<int>> bands (static_cast<std::size_t> (count));
+  std::vector<double> places (vertices.size ());
   for (std::size_t i = 0; i < vertices.size (); ++i)
   {
     const double sum = to_first[i] + to_second[i];
-    const double t = sum > 0.0 ? to_first[i] / sum : 0.5;
-    bands[static_cast<std::size_t> (std::min (count - 1, static_cast<int> (t * count)))].push_back (vertices[i]);
+    places[i] = sum > 0.0 ? to_first[i] / sum : 0.5;
   }
+  return places;
+}
+
+/** \a vertices in \a count bands by their \a places (placesBetween ()): band k holds
+  * k / count <= t < (k + 1) / count, the last also t = 1. */
+std::vector<std::vector<int>>
+bandsOf (const std::vector<int>& vertices, const std::vector<double>& places, int count)
+{
+  std::vector<std::vector<int>> bands (static_cast<std::size_t> (count));
+  for (std::size_t i = 0; i < vertices.size (); ++i)
+    bands[static_cast<std::size_t> (std::min (count - 1, static_cast<int> (places[i] * count)))].push_back (vertices[i]);
   return bands;
 }
 
@@ -82,16 +91,17 @@ isAChainOfBones (const std::vector<Motions>& chain, double residual, const Joint
   return true;
 }
 
-/** The bands (bandsBetween ()) of \a joints joints of the area between \a first and \a second,
-  * when they make one: every rigid band (the odd ones) large enough to fix a motion, every
-  * non-rigid band (the even ones) non-empty, and the rigid bands a chain of bones between the
-  * sides. Empty otherwise. */
+/** The 2 \a joints - 1 bands (bandsOf ()) of an area's \a vertices at \a places between two
+  * sides moving by \a first_motions and \a second_motions, when they make \a joints joints:
+  * every rigid band (the odd ones) large enough to fix a motion, every non-rigid band (the
+  * even ones) non-empty, and the rigid bands a chain of bones between the sides. Empty
+  * otherwise. */
 std::vector<std::vector<int>>
-splitIntoJoints (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<int>& first,
-                 const Motions& first_motions, const std::vector<int>& second, const Motions& second_motions,
-                 int joints, double residual, const JointAreaSplitSettings& settings)
+splitIntoJoints (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<double>& places,
+                 const Motions& first_motions, const Motions& second_motions, int joints, double residual,
+                 const JointAreaSplitSettings& settings)
 {
-  std::vector<std::vector<int>> bands = bandsBetween (interval.referenceMesh (), vertices, first, second, 2 * joints - 1);
+  std::vector<std::vector<int>> bands = bandsOf (vertices, places, 2 * joints - 1);
   std::vector<Motions> chain{first_motions};
   for (std::size_t k = 0; k < bands.size (); ++k)
   {
@@ -112,7 +122,7 @@ splitIntoJoints (const AlignedInterval& interval, const std::vector<int>& vertic
   // when its second fifth straddles the first hinge.)
   if (joints == 3)
   {
-    const std::vector<std::vector<int>> sixths = bandsBetween (interval.referenceMesh (), vertices, first, second, 6);
+    const std::vector<std::vector<int>> sixths = bandsOf (vertices, places, 6);
     if (sixths[2].size () < static_cast<std::size_t> (settings.min_vertices)
         || sixths[3].size () < static_cast<std::size_t> (settings.min_vertices)
         || relativeTurn (areaMotions (interval, sixths[2]), areaMotions (interval, sixths[3])) < settings.min_bend)
@@ -214,12 +224,14 @@ splitCompoundJointAreas (const AlignedInterval& interval, IntervalSegmentation& 
       continue;
     // The most joints first: an area of three joints also passes as two, with a rigid middle
     // where the middle joint is (a tail's joints 7% of the diagonal apart).
+    const std::vector<int>& vertices = areas[candidate.area].vertices;
+    const std::vector<double> places =
+        placesBetween (reference, vertices, areas[candidate.first].vertices, areas[candidate.second].vertices);
     for (int joints = settings.max_joints; joints >= 2; --joints)
     {
-      std::vector<std::vector<int>> bands =
-          splitIntoJoints (interval, areas[candidate.area].vertices, areas[candidate.first].vertices,
-                           motions_of (candidate.first), areas[candidate.second].vertices, motions_of (candidate.second),
-                           joints, candidate.residual, settings);
+      std::vector<std::vector<int>> bands = splitIntoJoints (interval, vertices, places, motions_of (candidate.first),
+                                                             motions_of (candidate.second), joints, candidate.residual,
+                                                             settings);
       if (bands.empty ())
         continue;
       replaceByBands (segmentation, candidate.area, std::move (bands));
