@@ -91,6 +91,27 @@ isAChainOfBones (const std::vector<Motions>& chain, double residual, const Joint
   return true;
 }
 
+/** Whether a split of an area's \a vertices at \a places into \a joints joints (bandsOf ()) bends
+  * inside one of its rigid bands: the two halves of that band, each large enough to fix a
+  * motion, turn against each other by the minimum bend. */
+bool
+aRigidBandBends (const AlignedInterval& interval, const std::vector<int>& vertices, const std::vector<double>& places,
+                 int joints, const JointAreaSplitSettings& settings)
+{
+  const int count = 2 * joints - 1;
+  const std::vector<std::vector<int>> halves = bandsOf (vertices, places, 2 * count);
+  const auto min_vertices = static_cast<std::size_t> (settings.min_vertices);
+  for (int k = 1; k < count; k += 2)
+  {
+    const std::vector<int>& lower = halves[2 * k];
+    const std::vector<int>& upper = halves[2 * k + 1];
+    if (lower.size () >= min_vertices && upper.size () >= min_vertices
+        && relativeTurn (areaMotions (interval, lower), areaMotions (interval, upper)) >= settings.min_bend)
+      return true;
+  }
+  return false;
+}
+
 /** The 2 \a joints - 1 bands (bandsOf ()) of an area's \a vertices at \a places between two
   * sides moving by \a first_motions and \a second_motions, when they make \a joints joints:
   * every rigid band (the odd ones) large enough to fix a motion, every non-rigid band (the
@@ -117,17 +138,11 @@ splitIntoJoints (const AlignedInterval& interval, const std::vector<int>& vertic
   chain.push_back (second_motions);
   if (!isAChainOfBones (chain, residual, settings))
     return {};
-  // Three joints only where two would not do: the middle third, the bone of a two-joint split,
-  // must bend between its halves. (An area of two hinges passes the chain test as three too,
-  // when its second fifth straddles the first hinge.)
-  if (joints == 3)
-  {
-    const std::vector<std::vector<int>> sixths = bandsOf (vertices, places, 6);
-    if (sixths[2].size () < static_cast<std::size_t> (settings.min_vertices)
-        || sixths[3].size () < static_cast<std::size_t> (settings.min_vertices)
-        || relativeTurn (areaMotions (interval, sixths[2]), areaMotions (interval, sixths[3])) < settings.min_bend)
-      return {};
-  }
+  // More joints only where one fewer would not do: a bone of that split must bend. (An area of
+  // two hinges passes the chain test as three too, when its second fifth straddles the first
+  // hinge.)
+  if (joints > 2 && !aRigidBandBends (interval, vertices, places, joints - 1, settings))
+    return {};
   return bands;
 }
 

@@ -50,8 +50,9 @@ struct JointAreaSplitSettings
   * split when each of these motions shares a pivot with its neighbours in the chain far better
   * than the two sides do (JointAreaSplitSettings), and every new joint bends. Three joints are
   * tried first (up to max_joints): an area of three also passes as two, with a rigid middle
-  * where the middle joint is. They are taken only where that middle third bends between its
-  * halves, as an area of two hinges can pass as three.
+  * where the middle joint is. More joints are taken only where a bone of the split into one
+  * fewer bends between its halves (for three: the middle third), as an area of two hinges
+  * can pass as three.
   * \param[in] interval Step II's interval whose reference mesh \a segmentation labels
   * \param[in,out] segmentation its areas; a split area keeps the band next to its first
   *                neighbour, the other bands become new areas (labels after the existing
