@@ -203,6 +203,7 @@ estimateStructure (const std::vector<AlignedInterval>& aligned, const Kinematics
   estimator.setMinimumFitGain (options.minimum_fit_gain);
   estimator.setCoincidentJointDistance (options.coincident_joint_distance);
   estimator.setMinimumArticulation (options.minimum_articulation);
+  estimator.setMinimumBoneLength (options.minimum_bone_length);
   estimator.setSplitTwoPartAreas (options.split_areas);
   estimator.setSplitJointAreas (options.split_joint_areas);
   estimator.setFitPartsToInput (options.fit_parts_to_input);
@@ -223,6 +224,7 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
                                               {"minimum_fit_gain", options.minimum_fit_gain},
                                               {"coincident_joint_distance", options.coincident_joint_distance},
                                               {"minimum_articulation", options.minimum_articulation},
+                                              {"minimum_bone_length", options.minimum_bone_length},
                                               {"split_areas", options.split_areas},
                                               {"split_joint_areas", options.split_joint_areas},
                                               {"fit_parts_to_input", options.fit_parts_to_input},

@@ -46,6 +46,9 @@ struct KinematicsStageOptions
   /** \brief Limb joints whose bone angle varies less than this over the sequence are removed,
     * degrees. */
   double minimum_articulation = KinematicEstimator::kDefaultMinimumArticulation;
+  /** \brief The two ends of a tree bone shorter than this on average, neither a tip, are one
+    * joint, fraction of the diagonal (0: off). */
+  double minimum_bone_length = KinematicEstimator::kDefaultMinimumBoneLength;
   /** \brief Whether rigid areas that two motions explain far better than one are split. */
   bool split_areas = true;
   /** \brief Whether non-rigid areas that hold two joints are split. */

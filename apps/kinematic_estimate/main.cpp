@@ -668,6 +668,13 @@ main (int argc, char** argv)
       ->check (CLI::Range (0.0, 179.0))
       ->capture_default_str ()
       ->group (step3);
+  app.add_option ("--min-bone-length", options.cones.minimum_bone_length,
+                  "The two ends of a bone of the tree shorter than this on average, neither a tip, become one "
+                  "joint at the mean of the two (fraction of the bounding-box diagonal; 0: off, as the paper; "
+                  "beyond the paper: Step III cannot place two joints nearer than about an annulus)")
+      ->check (CLI::Range (0.0, 1.0))
+      ->capture_default_str ()
+      ->group (step3);
   app.add_option ("--split-areas", options.cones.split_areas,
                   "Split a rigid area that two rigid motions explain far better than one into two rigid areas and "
                   "a joint between them (beyond the paper: finds hips and shoulders inside trunk areas)")

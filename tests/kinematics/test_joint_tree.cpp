@@ -251,3 +251,52 @@ TEST (JointTree, CoincidentJointsPairTheNearestFirstAndEachJointOnce)
   EXPECT_TRUE (std::isinf (meanJointDistance (apart, 0, 1)));
   EXPECT_TRUE (coincidentJoints (apart, 1.0).empty ());
 }
+
+TEST (JointTree, AShortBoneJoinsOneJointMeasuredTwice)
+{
+  // The knee measured twice, the copy (2) 1 cm down the shin, between the knee (1) and the
+  // ankle (3); the toe (4, a tip) 1 cm past the ankle. The copy is unknown in frame 3 and the
+  // knee in frame 5.
+  JointTracks tracks = bendingLeg (41, 40.0, 30.0);
+  for (std::size_t f = 0; f < tracks.size (); ++f)
+  {
+    const Eigen::Vector3d knee = *tracks[f][1], ankle = *tracks[f][3];
+    tracks[f][2] = Eigen::Vector3d (knee + 0.01 * (ankle - knee).normalized ());
+    tracks[f][4] = Eigen::Vector3d (ankle + 0.01 * (ankle - knee).normalized ());
+  }
+  tracks[3][2].reset ();
+  tracks[5][1].reset ();
+  const JointTracks measured = tracks;
+  const std::vector<bool> is_tip{false, false, false, false, true};
+  std::vector<int> parent{-1, 0, 1, 2, 3};
+
+  // 0 unites nothing.
+  EXPECT_TRUE (uniteShortBones (tracks, is_tip, parent, 0.0).empty ());
+  EXPECT_EQ (parent, (std::vector<int>{-1, 0, 1, 2, 3}));
+
+  // Below 3 cm the copy goes into its parent, the knee, which moves half way to it (to the copy
+  // where the knee is unknown, and stays where the copy is); the ankle takes the knee as its
+  // parent. The toe is as near the ankle, but a tip is where a limb ends, not a second joint.
+  const std::vector<std::pair<int, int>> united = uniteShortBones (tracks, is_tip, parent, 0.03);
+  EXPECT_EQ (united, (std::vector<std::pair<int, int>>{{2, 1}}));
+  EXPECT_EQ (parent, (std::vector<int>{-1, 0, -2, 1, 3}));
+  for (std::size_t f = 0; f < tracks.size (); ++f)
+  {
+    SCOPED_TRACE (f);
+    ASSERT_TRUE (tracks[f][1]);
+    const Eigen::Vector3d expected = f == 3 ? *measured[f][1] : f == 5 ? *measured[f][2]
+                                                                       : 0.5 * (*measured[f][1] + *measured[f][2]);
+    EXPECT_LT ((*tracks[f][1] - expected).norm (), 1e-12);
+    EXPECT_EQ (tracks[f][0], measured[f][0]);
+    EXPECT_EQ (tracks[f][3], measured[f][3]);
+  }
+
+  // The shortest bone goes first and a united joint is measured again: below 0.5 the copy goes
+  // (0.01), then the ankle (0.445 from the united knee), and the knee, now half way down the
+  // shin, is too far from the hip (0.68 when straight) to go.
+  parent = {-1, 0, 1, 2, 3};
+  tracks = measured;
+  EXPECT_EQ (uniteShortBones (tracks, is_tip, parent, 0.5), (std::vector<std::pair<int, int>>{{2, 1}, {3, 1}}));
+  EXPECT_EQ (parent, (std::vector<int>{-1, 0, -2, -2, 1}));
+  EXPECT_THROW (uniteShortBones (tracks, {false}, parent, 0.03), KinematicsException);
+}

@@ -237,5 +237,38 @@ removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, c
   }
 }
 
+std::vector<std::pair<int, int>>
+uniteShortBones (JointTracks& tracks, const std::vector<bool>& is_tip, std::vector<int>& parent, double min_length)
+{
+  const int count = static_cast<int> (parent.size ());
+  if (static_cast<int> (is_tip.size ()) != count)
+    throw KinematicsException ("uniteShortBones: " + std::to_string (count) + " joints, but " + std::to_string (is_tip.size ())
+                               + " tip flags");
+  std::vector<std::pair<int, int>> united;
+  while (true)
+  {
+    int shortest = -1;
+    double smallest = min_length;
+    for (int j = 0; j < count; ++j)
+      if (parent[j] >= 0 && !is_tip[j] && !is_tip[parent[j]])
+        if (const double length = meanJointDistance (tracks, j, parent[j]); length < smallest)
+        {
+          smallest = length;
+          shortest = j;
+        }
+    if (shortest < 0)
+      return united;
+    const int kept = parent[shortest];
+    for (auto& frame : tracks)
+      if (frame[shortest])
+        frame[kept] = frame[kept] ? Eigen::Vector3d (0.5 * (*frame[kept] + *frame[shortest])) : *frame[shortest];
+    for (int& p : parent)
+      if (p == shortest)
+        p = kept;
+    parent[shortest] = -2;
+    united.emplace_back (shortest, kept);
+  }
+}
+
 }  // namespace kinematics
 }  // namespace pcl

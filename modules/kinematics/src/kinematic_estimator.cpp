@@ -692,9 +692,9 @@ chooseRoot (const JointTracks& tracks, const std::vector<bool>& is_tip,
   return root;
 }
 
-/** Renumbers the joints that removeStraightJoints () left (parent -2 marks the removed) in
-  * \a parent, the measured \a tracks, the structure's tip flags and its areas' joints (an area
-  * of a removed joint keeps its kind and names no joint). */
+/** Renumbers the joints that removeStraightJoints () and uniteShortBones () left (parent -2
+  * marks the removed) in \a parent, the measured \a tracks, the structure's tip flags and its
+  * areas' joints (an area of a removed joint keeps its kind and names no joint). */
 void
 dropRemovedJoints (std::vector<int>& parent, JointTracks& tracks, KinematicStructure& structure)
 {
@@ -782,6 +782,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     throw KinematicsException ("kinematic structure: the coincident joint distance must be non-negative");
   if (!(minimum_articulation_ >= 0.0 && minimum_articulation_ < 180.0))
     throw KinematicsException ("kinematic structure: the minimum articulation must be in [0, 180) degrees");
+  if (!(minimum_bone_length_ >= 0.0) || !std::isfinite (minimum_bone_length_))
+    throw KinematicsException ("kinematic structure: the minimum bone length must be non-negative");
   if (minimum_intervals_seen_ < 1)
     throw KinematicsException ("kinematic structure: a joint must be seen in at least one interval");
   if (!(minimum_fit_gain_ >= 0.0) || !std::isfinite (minimum_fit_gain_))
@@ -888,8 +890,18 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
                                           [] (const PartialStructure& partial) { return partial.all_stiff; });
   std::vector<int> limb (global.size ());
   std::transform (global.begin (), global.end (), limb.begin (), [] (const GlobalJoint& g) { return g.track; });
-  if (!nothing_bends
-      && removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_, angleRangeTrim (intervals_)) > 0)
+  const int straight = nothing_bends ? 0
+                                     : removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_,
+                                                             angleRangeTrim (intervals_));
+  // Beyond the paper: a bone shorter than Step III can resolve joins one joint measured twice.
+  const double min_bone_length = minimum_bone_length_ * intervals_.front ()->referenceMesh ().boundingBoxDiagonal ();
+  const std::vector<std::pair<int, int>> united = uniteShortBones (tracks, structure.is_tip, parent, min_bone_length);
+  for (const auto& [removed, kept] : united)
+    for (IntervalSegmentation& segmentation : structure.segmentations)
+      for (SurfaceArea& area : segmentation.areas)
+        if (area.joint == removed)
+          area.joint = kept;
+  if (straight > 0 || !united.empty ())
     dropRemovedJoints (parent, tracks, structure);
 
   auto measured = std::make_shared<Skeleton> ();

@@ -94,5 +94,21 @@ int
 removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
                       std::vector<int>& parent, double min_range, double trim = 0.05, double min_mean_angle = 150.0);
 
+/** \brief Unites the two ends of every tree bone shorter than \a min_length when neither is a
+  * tip, beyond the paper. Step III cannot place two joints much nearer than the width of an
+  * annulus (1/40 of the largest leaf distance, about 2.5% of the diagonal on a human), so such a
+  * bone joins one joint measured twice: two areas of overlapping cones, or of two intervals,
+  * each with its own joint a little apart. One copy counts as a false joint beside the true
+  * one. The shortest bone goes first: its parent end stays, takes the other's children and
+  * moves to the mean of the two tracks (in a frame where only one is known, to that one).
+  * \param[in,out] tracks joint positions per frame
+  * \param[in] is_tip per joint, whether it is a tip (never united)
+  * \param[in,out] parent the tree (-1 for the root); a united child gets parent -2
+  * \param[in] min_length in the units of the positions; 0 unites nothing
+  * \return the united pairs as (removed child, kept parent), in the order united
+  */
+std::vector<std::pair<int, int>>
+uniteShortBones (JointTracks& tracks, const std::vector<bool>& is_tip, std::vector<int>& parent, double min_length);
+
 }  // namespace kinematics
 }  // namespace pcl

@@ -64,6 +64,9 @@ public:
   /** \brief Default of setMinimumFitGain () (fraction of the diagonal): off, as 3e-4 raises
     * precision but costs the humans some recall and Step III about 2 s (doc/kinematics.md). */
   static constexpr double kDefaultMinimumFitGain = 0.0;
+  /** \brief Default of setMinimumBoneLength () (fraction of the diagonal): a little more than
+    * an annulus of recommendedConeSettings () on a human. */
+  static constexpr double kDefaultMinimumBoneLength = 0.03;
   /** \brief Default smallest range of a limb joint's bone angle over the sequence, degrees. */
   static constexpr double kDefaultMinimumArticulation = 8.0;
   /** \brief Default smallest number of intervals a joint (not a tip) is measured in. */
@@ -148,6 +151,20 @@ public:
   /** \brief The coincident joint distance (fraction of the diagonal). */
   double
   getCoincidentJointDistance () const { return coincident_joint_distance_; }
+
+  /** \brief The two ends of a bone of the tree shorter than this on average, neither a tip,
+    * are one joint, at the mean of the two (uniteShortBones (); fraction of the bounding-box
+    * diagonal; default kDefaultMinimumBoneLength; 0: off, as the paper). Beyond the paper: Step
+    * III cannot place two joints nearer than about an annulus, and one measured twice (by
+    * overlapping cones, or by two intervals) leaves a false joint beside the true one. Keep it
+    * below the shortest bone of the body that Step III can resolve.
+    */
+  void
+  setMinimumBoneLength (double fraction) { minimum_bone_length_ = fraction; }
+
+  /** \brief The minimum bone length (fraction of the diagonal). */
+  double
+  getMinimumBoneLength () const { return minimum_bone_length_; }
 
   /** \brief A joint whose neighbouring rigid areas turn against each other by less than this
     * over an interval (degrees; the 90th percentile over its frames after Step II, the largest
@@ -288,6 +305,7 @@ private:
   double minimum_bend_ = kDefaultMinimumBend;
   double minimum_fit_gain_ = kDefaultMinimumFitGain;
   double minimum_articulation_ = kDefaultMinimumArticulation;
+  double minimum_bone_length_ = kDefaultMinimumBoneLength;
   int minimum_intervals_seen_ = kDefaultMinimumIntervalsSeen;
   bool split_two_part_areas_ = true;
   bool split_joint_areas_ = true;
