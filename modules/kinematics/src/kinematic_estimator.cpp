@@ -883,6 +883,16 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   const int root = chooseRoot (tracks, structure.is_tip, surface_centroids);
   std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root);
 
+  // Beyond the paper: a bone shorter than Step III can resolve joins one joint measured twice.
+  // United first, so that the straight-joint test reads each joint once.
+  const double min_bone_length = minimum_bone_length_ * intervals_.front ()->referenceMesh ().boundingBoxDiagonal ();
+  const std::vector<std::pair<int, int>> united = uniteShortBones (tracks, structure.is_tip, parent, min_bone_length);
+  for (const auto& [removed, kept] : united)
+    for (IntervalSegmentation& segmentation : structure.segmentations)
+      for (SurfaceArea& area : segmentation.areas)
+        if (area.joint == removed)
+          area.joint = kept;
+
   // Beyond the paper: a joint that hardly bends, inside one limb or in line with its neighbours,
   // is a cut inside one segment. Not where nothing bends (a capture of someone standing still):
   // there, as with the stiff joints, a cut cannot be told from a joint by its bend.
@@ -893,14 +903,6 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   const int straight = nothing_bends ? 0
                                      : removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_,
                                                              angleRangeTrim (intervals_));
-  // Beyond the paper: a bone shorter than Step III can resolve joins one joint measured twice.
-  const double min_bone_length = minimum_bone_length_ * intervals_.front ()->referenceMesh ().boundingBoxDiagonal ();
-  const std::vector<std::pair<int, int>> united = uniteShortBones (tracks, structure.is_tip, parent, min_bone_length);
-  for (const auto& [removed, kept] : united)
-    for (IntervalSegmentation& segmentation : structure.segmentations)
-      for (SurfaceArea& area : segmentation.areas)
-        if (area.joint == removed)
-          area.joint = kept;
   if (straight > 0 || !united.empty ())
     dropRemovedJoints (parent, tracks, structure);
 
