@@ -510,192 +510,126 @@ main (int argc, char** argv)
       ->check (CLI::NonNegativeNumber)
       ->capture_default_str ();
   app.add_flag ("-q,--quiet", options.quiet, "No progress on stderr");
-  auto* denoise = "Denoising (before Step I; beyond the paper)";
-  app.add_option ("--denoise-iterations", options.denoise_iterations,
-                  "Most Taubin smoothing steps per frame for frames rougher than --denoise-roughness (0: off)")
-      ->check (CLI::Range (0, 10000))
-      ->capture_default_str ()
-      ->group (denoise);
-  app.add_option ("--denoise-roughness", options.denoise_roughness,
-                  "Frames whose roughness (the median second difference of the normal Laplacian, in mean edge "
-                  "lengths) is above this are smoothed down to it; clean reconstructions measure 0.01-0.05")
-      ->check (CLI::Range (1e-6, 10.0))
-      ->capture_default_str ()
-      ->group (denoise);
-  auto* step1 = "Step I (topology)";
-  app.add_option ("--bins", options.bins, "Bins of the mu histogram (Eq. 2)")
-      ->check (CLI::Range (2, 100000))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--mu", options.mu_method, "mu evaluation: sampled (Hilaga et al.) or exact (Eq. 1)")
-      ->check (CLI::IsMember ({"sampled", "exact"}))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--mu-samples", options.mu_samples, "Base vertices of the sampled mu")
-      ->check (CLI::Range (1, 4096))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--geodesic", options.geodesic, "Geodesic distances: dijkstra or fmm (fast marching)")
-      ->check (CLI::IsMember ({"dijkstra", "fmm"}))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--mu-weighting", options.mu_weighting, "Weight of each vertex in mu: area or vertex")
-      ->check (CLI::IsMember ({"area", "vertex"}))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--min-drop", options.minimum_drop, "Smallest 1 - C(H(t), H(t+1)) that can cut")
-      ->check (CLI::Range (0.0, 2.0))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--drop-ratio", options.drop_ratio, "A cut's drop must exceed this many local medians")
-      ->check (CLI::Range (1.0, 1e9))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--baseline-window", options.baseline_window, "Frames each side forming the local median")
-      ->check (CLI::Range (1, 100000))
-      ->capture_default_str ()
-      ->group (step1);
-  app.add_option ("--topology-signature", options.topology_signature,
-                  "Also cut where a frame's components or genus change (beyond the paper)")
-      ->capture_default_str ()
-      ->group (step1);
-  auto* step2 = "Step II (alignment)";
-  app.add_option ("--leaf-radius", options.leaf_radius,
-                  "A leaf is the largest mu within this geodesic radius (fraction of sqrt(area))")
-      ->check (CLI::Range (0.0, 10.0))
-      ->capture_default_str ()
-      ->group (step2);
-  app.add_option ("--leaf-prominence", options.leaf_prominence, "Smallest prominence of a leaf in normalised mu")
-      ->check (CLI::Range (0.0, 1.0))
-      ->capture_default_str ()
-      ->group (step2);
-  app.add_option ("--arap-iterations", options.arap_iterations, "ARAP iterations per frame with the geodesic matches")
-      ->check (CLI::Range (1, 100000))
-      ->capture_default_str ()
-      ->group (step2);
-  app.add_option ("--constraint-weight", options.constraint_weight,
-                  "ARAP constraint weight lambda, or 'auto': Steps II and III run with " +
-                      describeAutoConstraintWeights () +
-                      " and keep the structure whose joints the fixed bone lengths fit best (Step II once per "
-                      "weight)")
-      ->check (apps::validatorFrom ([] (const std::string& text) { parseConstraintWeights (text); }, "NUMBER|auto"))
-      ->capture_default_str ()
-      ->group (step2);
-  app.add_option ("--max-bridged-frames", options.max_bridged_frames,
-                  "Longest run of frames a leaf is followed by its nearest vertex where no leaf candidate matches "
-                  "it (eq. 3); 0: the paper's tracking, which drops the leaf")
-      ->check (CLI::Range (0, 1000))
-      ->capture_default_str ()
-      ->group (step2);
-  app.add_option ("--refinement-rounds", options.refinement_rounds, "Closest-point ARAP rounds after the geodesic one")
-      ->check (CLI::Range (0, 1000))
-      ->capture_default_str ()
-      ->group (step2);
-  app.add_option ("--guess-weight", options.guess_weight,
-                  "Weight of the distance from the neighbouring frame's position in the match of eq. (5), against "
-                  "the squared geodesic-coordinate distance per leaf (0: nearest coordinates only, as the paper)")
-      ->check (CLI::Range (0.0, 1e9))
-      ->capture_default_str ()
-      ->group (step2);
-  app.add_option ("--coordinate-compression", options.coordinate_compression,
-                  "Geodesic coordinates x become c log(1 + x/c) in the match, c this fraction of the diagonal, so "
-                  "that near leaves weigh more than far ones (0: off, as the paper; 0.3 helps noisy captures, "
-                  "doc/alignment.md)")
-      ->check (CLI::Range (0.0, 100.0))
-      ->capture_default_str ()
-      ->group (step2);
-  auto* step3 = "Step III (kinematics)";
-  app.add_option ("--theta-r", options.cones.theta_r,
-                  "Merge threshold theta_r of eq. (12), or 'auto' (the value that maximises the clustered "
-                  "sub-surfaces)")
-      ->check (apps::validatorFrom ([] (const std::string& text) { apps::parseMergeThreshold (text); }, "NUMBER|auto"))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--annulus-width", options.cones.annulus_width,
-                  "Annulus width as a fraction of the largest leaf distance")
-      ->check (CLI::Range (0.005, 0.5))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--frame-step", options.cones.frame_step,
-                  "Rigid motions compare frames t and t + this (the paper: 1, consecutive frames)")
-      ->check (CLI::Range (1, 1000))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--compare-with-reference", options.cones.compare_with_reference,
-                  "Rigid motions compare every frame with the interval's reference frame instead of "
-                  "t with t + frame-step (beyond the paper)")
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--noise-floor", options.cones.noise_floor,
-                  "Residual per vertex that is no evidence of a joint (eq. 11), fraction of the diagonal")
-      ->check (CLI::Range (1e-9, 0.1))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--symmetric-seed", options.cones.symmetric_seed,
-                  "Also test the annulus after a lone non-rigid annulus backwards (beyond the paper)")
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--min-annulus-ratio", options.cones.minimum_annulus_ratio,
-                  "A cone matched across intervals with fewer than this fraction of its partner's annuli was cut "
-                  "short by a contact: it is rejected and its partner mapped in its place (0: off, as the paper)")
-      ->check (CLI::Range (0.0, 1.0))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--min-bend", options.cones.minimum_bend,
-                  "Joints whose neighbouring rigid areas turn against each other by less than this over an "
-                  "interval are dropped there, degrees (0: keep every joint)")
-      ->check (CLI::Range (0.0, 179.0))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--min-fit-gain", options.cones.minimum_fit_gain,
-                  "Joints whose neighbouring rigid areas, fitted to the input surfaces as one rigid body, lie on "
-                  "them within this of how they lie apart (RMS, fraction of the bounding-box diagonal) are dropped "
-                  "there (0: off; beyond the paper: Step II can bend a rigid segment that the input does not)")
-      ->check (CLI::Range (0.0, 1.0))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--coincident-joints", options.cones.coincident_joint_distance,
-                  "Two joints of one interval closer than this on average are one joint, at the mean of the two "
-                  "(fraction of the bounding-box diagonal; 0: off, as the paper; beyond the paper: overlapping cones "
-                  "measure one joint twice; 0.035 raises precision at a slightly higher joint error)")
-      ->check (CLI::Range (0.0, 1.0))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--min-articulation", options.cones.minimum_articulation,
-                  "Joints of two bones, inside one limb or in line with their neighbours, whose bone angle varies "
-                  "by less than this over the sequence are removed and their bones joined, degrees (0: keep every "
-                  "joint; beyond the paper)")
-      ->check (CLI::Range (0.0, 179.0))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--min-bone-length", options.cones.minimum_bone_length,
-                  "The two ends of a bone of the tree shorter than this on average, neither a tip, become one "
-                  "joint at the mean of the two (fraction of the bounding-box diagonal; 0: off, as the paper; "
-                  "beyond the paper: Step III cannot place two joints nearer than about an annulus)")
-      ->check (CLI::Range (0.0, 1.0))
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--split-areas", options.cones.split_areas,
-                  "Split a rigid area that two rigid motions explain far better than one into two rigid areas and "
-                  "a joint between them (beyond the paper: finds hips and shoulders inside trunk areas)")
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--split-joint-areas", options.cones.split_joint_areas,
-                  "Split a non-rigid area whose two sides share no pivot into two joints and the rigid bone "
-                  "between them (beyond the paper: finds the second joint of a short bone, such as a quadruped's upper arm)")
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--fit-parts-to-input", options.cones.fit_parts_to_input,
-                  "Place each joint by its rigid neighbours' motions fitted to the input surfaces (point-to-plane "
-                  "ICP) instead of to Step II's aligned frames, which let limbs slide along their axes (beyond the "
-                  "paper)")
-      ->capture_default_str ()
-      ->group (step3);
-  app.add_option ("--min-intervals", options.cones.minimum_intervals,
-                  "Joints (not tips) measured in fewer intervals than this are dropped, capped at the number of "
-                  "intervals (1: keep every joint)")
-      ->check (CLI::Range (1, 1000000))
-      ->capture_default_str ()
-      ->group (step3);
+  // Tuning options show their defaults in --help, grouped by the stage they tune.
+  const auto optionIn = [&app] (const std::string& group) {
+    return [&app, group] (const std::string& name, auto& value, const std::string& help) {
+      return app.add_option (name, value, help)->capture_default_str ()->group (group);
+    };
+  };
+  const auto denoise = optionIn ("Denoising (before Step I; beyond the paper)");
+  denoise ("--denoise-iterations", options.denoise_iterations,
+           "Most Taubin smoothing steps per frame for frames rougher than --denoise-roughness (0: off)")
+      ->check (CLI::Range (0, 10000));
+  denoise ("--denoise-roughness", options.denoise_roughness,
+           "Frames whose roughness (the median second difference of the normal Laplacian, in mean edge "
+           "lengths) is above this are smoothed down to it; clean reconstructions measure 0.01-0.05")
+      ->check (CLI::Range (1e-6, 10.0));
+  const auto step1 = optionIn ("Step I (topology)");
+  step1 ("--bins", options.bins, "Bins of the mu histogram (Eq. 2)")->check (CLI::Range (2, 100000));
+  step1 ("--mu", options.mu_method, "mu evaluation: sampled (Hilaga et al.) or exact (Eq. 1)")
+      ->check (CLI::IsMember ({"sampled", "exact"}));
+  step1 ("--mu-samples", options.mu_samples, "Base vertices of the sampled mu")->check (CLI::Range (1, 4096));
+  step1 ("--geodesic", options.geodesic, "Geodesic distances: dijkstra or fmm (fast marching)")
+      ->check (CLI::IsMember ({"dijkstra", "fmm"}));
+  step1 ("--mu-weighting", options.mu_weighting, "Weight of each vertex in mu: area or vertex")
+      ->check (CLI::IsMember ({"area", "vertex"}));
+  step1 ("--min-drop", options.minimum_drop, "Smallest 1 - C(H(t), H(t+1)) that can cut")
+      ->check (CLI::Range (0.0, 2.0));
+  step1 ("--drop-ratio", options.drop_ratio, "A cut's drop must exceed this many local medians")
+      ->check (CLI::Range (1.0, 1e9));
+  step1 ("--baseline-window", options.baseline_window, "Frames each side forming the local median")
+      ->check (CLI::Range (1, 100000));
+  step1 ("--topology-signature", options.topology_signature,
+         "Also cut where a frame's components or genus change (beyond the paper)");
+  const auto step2 = optionIn ("Step II (alignment)");
+  step2 ("--leaf-radius", options.leaf_radius,
+         "A leaf is the largest mu within this geodesic radius (fraction of sqrt(area))")
+      ->check (CLI::Range (0.0, 10.0));
+  step2 ("--leaf-prominence", options.leaf_prominence, "Smallest prominence of a leaf in normalised mu")
+      ->check (CLI::Range (0.0, 1.0));
+  step2 ("--arap-iterations", options.arap_iterations, "ARAP iterations per frame with the geodesic matches")
+      ->check (CLI::Range (1, 100000));
+  step2 ("--constraint-weight", options.constraint_weight,
+         "ARAP constraint weight lambda, or 'auto': Steps II and III run with " +
+             describeAutoConstraintWeights () +
+             " and keep the structure whose joints the fixed bone lengths fit best (Step II once per "
+             "weight)")
+      ->check (apps::validatorFrom ([] (const std::string& text) { parseConstraintWeights (text); }, "NUMBER|auto"));
+  step2 ("--max-bridged-frames", options.max_bridged_frames,
+         "Longest run of frames a leaf is followed by its nearest vertex where no leaf candidate matches "
+         "it (eq. 3); 0: the paper's tracking, which drops the leaf")
+      ->check (CLI::Range (0, 1000));
+  step2 ("--refinement-rounds", options.refinement_rounds, "Closest-point ARAP rounds after the geodesic one")
+      ->check (CLI::Range (0, 1000));
+  step2 ("--guess-weight", options.guess_weight,
+         "Weight of the distance from the neighbouring frame's position in the match of eq. (5), against "
+         "the squared geodesic-coordinate distance per leaf (0: nearest coordinates only, as the paper)")
+      ->check (CLI::Range (0.0, 1e9));
+  step2 ("--coordinate-compression", options.coordinate_compression,
+         "Geodesic coordinates x become c log(1 + x/c) in the match, c this fraction of the diagonal, so "
+         "that near leaves weigh more than far ones (0: off, as the paper; 0.3 helps noisy captures, "
+         "doc/alignment.md)")
+      ->check (CLI::Range (0.0, 100.0));
+  const auto step3 = optionIn ("Step III (kinematics)");
+  step3 ("--theta-r", options.cones.theta_r,
+         "Merge threshold theta_r of eq. (12), or 'auto' (the value that maximises the clustered "
+         "sub-surfaces)")
+      ->check (apps::validatorFrom ([] (const std::string& text) { apps::parseMergeThreshold (text); }, "NUMBER|auto"));
+  step3 ("--annulus-width", options.cones.annulus_width,
+         "Annulus width as a fraction of the largest leaf distance")
+      ->check (CLI::Range (0.005, 0.5));
+  step3 ("--frame-step", options.cones.frame_step,
+         "Rigid motions compare frames t and t + this (the paper: 1, consecutive frames)")
+      ->check (CLI::Range (1, 1000));
+  step3 ("--compare-with-reference", options.cones.compare_with_reference,
+         "Rigid motions compare every frame with the interval's reference frame instead of "
+         "t with t + frame-step (beyond the paper)");
+  step3 ("--noise-floor", options.cones.noise_floor,
+         "Residual per vertex that is no evidence of a joint (eq. 11), fraction of the diagonal")
+      ->check (CLI::Range (1e-9, 0.1));
+  step3 ("--symmetric-seed", options.cones.symmetric_seed,
+         "Also test the annulus after a lone non-rigid annulus backwards (beyond the paper)");
+  step3 ("--min-annulus-ratio", options.cones.minimum_annulus_ratio,
+         "A cone matched across intervals with fewer than this fraction of its partner's annuli was cut "
+         "short by a contact: it is rejected and its partner mapped in its place (0: off, as the paper)")
+      ->check (CLI::Range (0.0, 1.0));
+  step3 ("--min-bend", options.cones.minimum_bend,
+         "Joints whose neighbouring rigid areas turn against each other by less than this over an "
+         "interval are dropped there, degrees (0: keep every joint)")
+      ->check (CLI::Range (0.0, 179.0));
+  step3 ("--min-fit-gain", options.cones.minimum_fit_gain,
+         "Joints whose neighbouring rigid areas, fitted to the input surfaces as one rigid body, lie on "
+         "them within this of how they lie apart (RMS, fraction of the bounding-box diagonal) are dropped "
+         "there (0: off; beyond the paper: Step II can bend a rigid segment that the input does not)")
+      ->check (CLI::Range (0.0, 1.0));
+  step3 ("--coincident-joints", options.cones.coincident_joint_distance,
+         "Two joints of one interval closer than this on average are one joint, at the mean of the two "
+         "(fraction of the bounding-box diagonal; 0: off, as the paper; beyond the paper: overlapping cones "
+         "measure one joint twice; 0.035 raises precision at a slightly higher joint error)")
+      ->check (CLI::Range (0.0, 1.0));
+  step3 ("--min-articulation", options.cones.minimum_articulation,
+         "Joints of two bones, inside one limb or in line with their neighbours, whose bone angle varies "
+         "by less than this over the sequence are removed and their bones joined, degrees (0: keep every "
+         "joint; beyond the paper)")
+      ->check (CLI::Range (0.0, 179.0));
+  step3 ("--min-bone-length", options.cones.minimum_bone_length,
+         "The two ends of a bone of the tree shorter than this on average, neither a tip, become one "
+         "joint at the mean of the two (fraction of the bounding-box diagonal; 0: off, as the paper; "
+         "beyond the paper: Step III cannot place two joints nearer than about an annulus)")
+      ->check (CLI::Range (0.0, 1.0));
+  step3 ("--split-areas", options.cones.split_areas,
+         "Split a rigid area that two rigid motions explain far better than one into two rigid areas and "
+         "a joint between them (beyond the paper: finds hips and shoulders inside trunk areas)");
+  step3 ("--split-joint-areas", options.cones.split_joint_areas,
+         "Split a non-rigid area whose two sides share no pivot into two joints and the rigid bone "
+         "between them (beyond the paper: finds the second joint of a short bone, such as a quadruped's upper arm)");
+  step3 ("--fit-parts-to-input", options.cones.fit_parts_to_input,
+         "Place each joint by its rigid neighbours' motions fitted to the input surfaces (point-to-plane "
+         "ICP) instead of to Step II's aligned frames, which let limbs slide along their axes (beyond the "
+         "paper)");
+  step3 ("--min-intervals", options.cones.minimum_intervals,
+         "Joints (not tips) measured in fewer intervals than this are dropped, capped at the number of "
+         "intervals (1: keep every joint)")
+      ->check (CLI::Range (1, 1000000));
   return apps::runApp (app, argc, argv, [&] { return run (options); });
 }
