@@ -2,6 +2,7 @@
 #include <pcl/kinematics/evaluation/skeleton_evaluator.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/kinematic_cylinders.h>
+#include <pcl/kinematics/kinematics/joint_tree.h>
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
 
 #include "scenario.h"
@@ -264,6 +265,45 @@ TEST (KinematicEstimator, CoincidentJointsBecomeOne)
         .precision;
   };
   EXPECT_GE (precision (merged), precision (apart));
+  EXPECT_THROW (structureWith (-0.01), KinematicsException);
+}
+
+// A joint measured twice leaves a bone shorter than Step III can resolve: with the minimum bone
+// length no bone between two joints (neither a tip) is that short, the structure says how many
+// it united, every area still names a joint of the tree, and precision is no lower. Seed 452
+// was not used to choose the length.
+TEST (KinematicEstimator, ShortBonesJoinOneJointMeasuredTwice)
+{
+  const Scenario s = makeScenario ("human", 452, 0.0, 32);
+  const auto structureWith = [&] (double length) {
+    return estimateStructure ({s.interval}, [&] (KinematicEstimator& e) { e.setMinimumBoneLength (length); });
+  };
+  const KinematicStructure apart = structureWith (0.0);
+  const KinematicStructure united = structureWith (0.03);
+  EXPECT_EQ (apart.short_bones_united, 0);
+  const double min_length = 0.03 * s.interval->referenceMesh ().boundingBoxDiagonal ();
+  const auto shortBones = [&] (const KinematicStructure& structure) {
+    const JointTracks tracks = structure.measured.positions;
+    int count = 0;
+    for (const SkeletonBone& bone : structure.measured.bones)
+      if (!structure.is_tip[bone.parent] && !structure.is_tip[bone.child]
+          && meanJointDistance (tracks, bone.parent, bone.child) < min_length)
+        ++count;
+    return count;
+  };
+  ASSERT_GT (shortBones (apart), 0) << "the scenario has no joint measured twice";
+  EXPECT_EQ (shortBones (united), 0);
+  EXPECT_GT (united.short_bones_united, 0);
+  EXPECT_LT (interiorJointCount (united), interiorJointCount (apart));
+  EXPECT_NO_THROW (united.skeleton.validate ());
+  for (const SurfaceArea& area : united.segmentations.front ().areas)
+    EXPECT_LT (area.joint, static_cast<int> (united.skeleton.joints.size ()));
+  const auto precision = [&] (const KinematicStructure& structure) {
+    return evaluation::evaluateSkeleton (structure.skeleton, s.sequence.ground_truth,
+                                         *s.sequence.ground_truth.bbox_diagonal)
+        .precision;
+  };
+  EXPECT_GE (precision (united), precision (apart));
   EXPECT_THROW (structureWith (-0.01), KinematicsException);
 }
 

@@ -903,6 +903,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   const int straight = nothing_bends ? 0
                                      : removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_,
                                                              angleRangeTrim (intervals_));
+  structure.short_bones_united = static_cast<int> (united.size ());
+  structure.straight_joints_removed = straight;
   if (straight > 0 || !united.empty ())
     dropRemovedJoints (parent, tracks, structure);
 

@@ -86,6 +86,12 @@ struct KinematicStructure
   std::vector<IntervalSegmentation> segmentations;
   /** \brief Root-mean-square distance of the fixed-length joints from the measured ones. */
   double bone_fit_rms = 0.0;
+  /** \brief How many joints of the tree were united with a neighbour less than
+    * KinematicEstimator::setMinimumBoneLength () away (uniteShortBones ()). */
+  int short_bones_united = 0;
+  /** \brief How many joints of the tree were removed as straight
+    * (KinematicEstimator::setMinimumArticulation (), removeStraightJoints ()). */
+  int straight_joints_removed = 0;
   /** \brief Problems met on the way, in words. */
   std::vector<std::string> warnings;
 };
