@@ -43,6 +43,24 @@ interiorJointCount (const KinematicStructure& structure)
   return std::count (structure.is_tip.begin (), structure.is_tip.end (), false);
 }
 
+/** Checks that \a united, the structure of \a s with some joints united, has fewer interior
+  * joints than \a apart, is a valid tree whose areas name its own joints, and scores no lower
+  * precision against the truth. */
+void
+expectUnitedJointsNoWorse (const KinematicStructure& united, const KinematicStructure& apart, const Scenario& s)
+{
+  EXPECT_LT (interiorJointCount (united), interiorJointCount (apart));
+  EXPECT_NO_THROW (united.skeleton.validate ());
+  for (const SurfaceArea& area : united.segmentations.front ().areas)
+    EXPECT_LT (area.joint, static_cast<int> (united.skeleton.joints.size ()));
+  const auto precision = [&] (const KinematicStructure& structure) {
+    return evaluation::evaluateSkeleton (structure.skeleton, s.sequence.ground_truth,
+                                         *s.sequence.ground_truth.bbox_diagonal)
+        .precision;
+  };
+  EXPECT_GE (precision (united), precision (apart));
+}
+
 RigidMotion
 rotationAbout (const Eigen::Vector3d& centre, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& shift)
 {
@@ -253,18 +271,9 @@ TEST (KinematicEstimator, CoincidentJointsBecomeOne)
   };
   const KinematicStructure apart = structureWith (0.0);
   const KinematicStructure merged = structureWith (0.035);
-  EXPECT_LT (interiorJointCount (merged), interiorJointCount (apart));
   EXPECT_EQ (std::count (merged.is_tip.begin (), merged.is_tip.end (), true),
              std::count (apart.is_tip.begin (), apart.is_tip.end (), true));
-  EXPECT_NO_THROW (merged.skeleton.validate ());
-  for (const SurfaceArea& area : merged.segmentations.front ().areas)
-    EXPECT_LT (area.joint, static_cast<int> (merged.skeleton.joints.size ()));
-  const auto precision = [&] (const KinematicStructure& structure) {
-    return evaluation::evaluateSkeleton (structure.skeleton, s.sequence.ground_truth,
-                                         *s.sequence.ground_truth.bbox_diagonal)
-        .precision;
-  };
-  EXPECT_GE (precision (merged), precision (apart));
+  expectUnitedJointsNoWorse (merged, apart, s);
   EXPECT_THROW (structureWith (-0.01), KinematicsException);
 }
 
@@ -294,16 +303,7 @@ TEST (KinematicEstimator, ShortBonesJoinOneJointMeasuredTwice)
   ASSERT_GT (shortBones (apart), 0) << "the scenario has no joint measured twice";
   EXPECT_EQ (shortBones (united), 0);
   EXPECT_GT (united.short_bones_united, 0);
-  EXPECT_LT (interiorJointCount (united), interiorJointCount (apart));
-  EXPECT_NO_THROW (united.skeleton.validate ());
-  for (const SurfaceArea& area : united.segmentations.front ().areas)
-    EXPECT_LT (area.joint, static_cast<int> (united.skeleton.joints.size ()));
-  const auto precision = [&] (const KinematicStructure& structure) {
-    return evaluation::evaluateSkeleton (structure.skeleton, s.sequence.ground_truth,
-                                         *s.sequence.ground_truth.bbox_diagonal)
-        .precision;
-  };
-  EXPECT_GE (precision (united), precision (apart));
+  expectUnitedJointsNoWorse (united, apart, s);
   EXPECT_THROW (structureWith (-0.01), KinematicsException);
 }
 
