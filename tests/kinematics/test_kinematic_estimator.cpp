@@ -292,11 +292,10 @@ TEST (KinematicEstimator, ShortBonesJoinOneJointMeasuredTwice)
   EXPECT_EQ (apart.short_bones_united, 0);
   const double min_length = 0.03 * s.interval->referenceMesh ().boundingBoxDiagonal ();
   const auto shortBones = [&] (const KinematicStructure& structure) {
-    const JointTracks tracks = structure.measured.positions;
     int count = 0;
     for (const SkeletonBone& bone : structure.measured.bones)
       if (!structure.is_tip[bone.parent] && !structure.is_tip[bone.child]
-          && meanJointDistance (tracks, bone.parent, bone.child) < min_length)
+          && meanJointDistance (structure.measured.positions, bone.parent, bone.child) < min_length)
         ++count;
     return count;
   };
