@@ -529,6 +529,47 @@ TEST (ArticulatedBodyGenerator, ContactAddsAHandleAndTakesItAwayAgain)
   }
 }
 
+TEST (ArticulatedBodyGenerator, EveryPresetMakesItsContactOnEverySeed)
+{
+  // Motions alone, at the default resolution and the accuracy runs' lengths: a contact that the
+  // chain can reach in few poses fails whole sequences. The contacts were placed on seeds 900-939.
+  for (const std::string& name : presetNames ())
+    for (const int frames : {40, 60})
+      for (std::uint64_t seed = 1; seed <= 10; ++seed)
+      {
+        ArticulatedBodyGenerator generator;
+        generator.setPreset (name);
+        generator.setFrameCount (frames);
+        generator.setSeed (seed);
+        generator.setContact (true);
+        BodyMotion motion;
+        EXPECT_NO_THROW (generator.generateMotion (motion)) << name << ", " << frames << " frames, seed " << seed;
+        EXPECT_TRUE (motion.contact) << name << ", " << frames << " frames, seed " << seed;
+      }
+}
+
+TEST (ArticulatedBodyGenerator, TheSequenceStartsFromTheMotionAlone)
+{
+  ArticulatedBodyGenerator generator;
+  generator.setPreset ("quadruped");
+  generator.setFrameCount (16);
+  generator.setSeed (7);
+  generator.setContact (true);
+  generator.setResolution (kResolution);
+  BodyMotion motion;
+  generator.generateMotion (motion);
+  SyntheticSequence sequence;
+  generator.generate (sequence);
+  ASSERT_EQ (sequence.motion.attempts, motion.attempts);  // the first motion's surfaces passed
+  ASSERT_EQ (sequence.motion.poses.size (), motion.poses.size ());
+  for (std::size_t f = 0; f < motion.poses.size (); ++f)
+    EXPECT_EQ (sequence.motion.poses[f].angles, motion.poses[f].angles) << "frame " << f;
+  ASSERT_TRUE (sequence.motion.contact && motion.contact);
+  EXPECT_EQ (sequence.motion.contact->hold_begin, motion.contact->hold_begin);
+  generator.setResolution (4);
+  EXPECT_THROW (generator.generateMotion (motion), KinematicsException);
+}
+
 TEST (ArticulatedBodyGenerator, FixedConnectivityKeepsVerticesAndFaces)
 {
   const SyntheticSequence s = generate ("human", 5, 10, false, 0.0, true);

@@ -146,8 +146,8 @@ ArticulatedBodyGenerator::setPreset (const std::string& name)
   body_ = makePresetBody (name);
 }
 
-void
-ArticulatedBodyGenerator::generate (SyntheticSequence& output) const
+ArticulatedBodyGenerator::Setup
+ArticulatedBodyGenerator::setUp () const
 {
   if (frames_ < 1)
     throw KinematicsException ("the generator needs at least one frame, not " + std::to_string (frames_));
@@ -158,38 +158,52 @@ ArticulatedBodyGenerator::generate (SyntheticSequence& output) const
   if (threads_ < 1)
     throw KinematicsException ("the generator needs at least one thread");
 
-  const BodyModel body = variation_ > 0.0 ? varyProportions (body_, seed_, variation_) : body_;
+  Setup setup;
+  setup.body = variation_ > 0.0 ? varyProportions (body_, seed_, variation_) : body_;
+  const BodyModel& body = setup.body;
   body.validate ();
-  const PosedBody rest = poseBody (body, restPose (body));
-  const BodyField rest_field (body, rest);
-  const double longest = rest_field.bounds ().sizes ().maxCoeff ();
-  const double cell = longest / resolution_;
+  const double longest = BodyField (body, poseBody (body, restPose (body))).bounds ().sizes ().maxCoeff ();
+  setup.cell = longest / resolution_;
   // A limb thinner than a cell may fall between the samples and break off the surface.
-  if (body.minimumRadius () < 0.9 * cell)
+  if (body.minimumRadius () < 0.9 * setup.cell)
   {
     const int needed = static_cast<int> (std::ceil (0.9 * longest / body.minimumRadius ()));
     throw KinematicsException ("resolution " + std::to_string (resolution_) + " is too coarse for body '" +
                                body.name + "': its thinnest limb is under a grid cell; use " +
                                std::to_string (needed) + " or more");
   }
-  const double band = std::max (3.0 * cell, 6.0 * body.blend);
   // Limbs must stay apart by two cells plus what the smooth union adds between them.
-  const double clearance = std::max (body.min_clearance, 2.0 * cell + 1.5 * body.blend);
+  const double clearance = std::max (body.min_clearance, 2.0 * setup.cell + 1.5 * body.blend);
 
-  const TriangleMesh rest_surface = surfaceOf (rest_field, cell, band);
+  setup.motion.setBody (body);
+  setup.motion.setFrameCount (frames_);
+  setup.motion.setSeed (seed_);
+  setup.motion.setContact (contact_);
+  setup.motion.setContactTarget (contact_target_);
+  setup.motion.setClearance (clearance);
+  setup.motion.setCellSize (setup.cell);
+  return setup;
+}
+
+void
+ArticulatedBodyGenerator::generateMotion (BodyMotion& motion) const
+{
+  setUp ().motion.generate (motion);
+}
+
+void
+ArticulatedBodyGenerator::generate (SyntheticSequence& output) const
+{
+  Setup setup = setUp ();
+  const BodyModel& body = setup.body;
+  const double cell = setup.cell;
+  MotionGenerator& motion_generator = setup.motion;
+  const double band = std::max (3.0 * cell, 6.0 * body.blend);
+  const TriangleMesh rest_surface = surfaceOf (BodyField (body, poseBody (body, restPose (body))), cell, band);
   const FrameTopology baseline = topologyOf (rest_surface);
   if (baseline.boundary_loops != 0 || rest_surface.topology ().diagnostics ().non_manifold_edges != 0)
     throw KinematicsException ("body '" + body.name + "': the rest-pose surface is not closed (" +
                                describe (baseline) + ")");
-
-  MotionGenerator motion_generator;
-  motion_generator.setBody (body);
-  motion_generator.setFrameCount (frames_);
-  motion_generator.setSeed (seed_);
-  motion_generator.setContact (contact_);
-  motion_generator.setContactTarget (contact_target_);
-  motion_generator.setClearance (clearance);
-  motion_generator.setCellSize (cell);
 
   constexpr int kSurfaceTries = 4;
   int first_attempt = 0;

@@ -228,8 +228,11 @@ makeQuadrupedBody ()
   body.min_clearance = 0.04;
   body.root_sway = 0.03;
   body.root_turn = deg (12);
-  body.contacts.push_back (makeContact (body, "tail on left hind thigh", "tail_tip", "tail_base", "left_hind_knee", 0.5,
-                                        {0.6, 0.2, -1.0}));
+  // The tail touches the back of the thigh high up, where it reaches without curling round the
+  // haunch: at mid-thigh from behind and above, the tail's middle ran into the haunch in most
+  // poses, and 13 of 20 seeds of 60 frames found no contact.
+  body.contacts.push_back (makeContact (body, "tail on left hind thigh", "tail_tip", "tail_base", "left_hind_knee", 0.35,
+                                        {0.3, 0.0, -1.0}));
   return body;
 }
 

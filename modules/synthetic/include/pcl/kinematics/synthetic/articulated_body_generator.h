@@ -188,7 +188,29 @@ public:
   void
   generate (SyntheticSequence& output) const;
 
+  /** \brief Draws the motion generate () starts from (the poses and the contact schedule of the
+    * body after its proportion variation) without making any surface: a quick check that a
+    * body, seed and contact make a motion at all. generate () draws further motions only when
+    * the surfaces of one fail its topology check.
+    * \throws KinematicsException as generate () does before it makes surfaces.
+    */
+  void
+  generateMotion (BodyMotion& motion) const;
+
 private:
+  /** What generate () and generateMotion () share: the body after the proportion variation,
+    * the grid cell, and a motion generator set up for both. */
+  struct Setup
+  {
+    BodyModel body;
+    double cell = 0.0;
+    MotionGenerator motion;
+  };
+
+  /** Checks the settings and makes the Setup. */
+  Setup
+  setUp () const;
+
   BodyModel body_;
   int frames_ = 60;
   std::uint64_t seed_ = 0;
