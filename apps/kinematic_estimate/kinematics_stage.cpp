@@ -171,6 +171,7 @@ describeSkeleton (const KinematicStructure& structure)
           {"bones", skeleton.bones.size ()},
           {"root", skeleton.root ()},
           {"inferred_positions", inferred},
+          {"carried_positions", structure.carried_positions},
           {"short_bones_united", structure.short_bones_united},
           {"straight_joints_removed", structure.straight_joints_removed},
           {"bone_fit_rms", structure.bone_fit_rms}};

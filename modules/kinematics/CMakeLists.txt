@@ -26,6 +26,7 @@ pcl_kinematics_add_module(kinematics
     src/joint_pivot.cpp
     src/bone_length_optimizer.cpp
     src/joint_tree.cpp
+    src/joint_carry.cpp
     src/surface_rigid_fit.cpp
   PUBLIC_DEPS pcl_kinematics::geodesic pcl_kinematics::alignment
   PRIVATE_DEPS Ceres::ceres)

@@ -7,6 +7,7 @@
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/geodesic/geodesic_distance.h>
 #include <pcl/kinematics/kinematics/joint_area_split.h>
+#include <pcl/kinematics/kinematics/joint_carry.h>
 #include <pcl/kinematics/kinematics/joint_pivot.h>
 #include <pcl/kinematics/kinematics/joint_tree.h>
 #include <pcl/kinematics/kinematics/kinematic_cylinders.h>
@@ -589,6 +590,26 @@ identifyJoints (PartialStructure& partial, int begin, double radius, std::vector
   }
 }
 
+/** Beyond the paper: each joint (not a tip) that \a interval did not measure but \a previous,
+  * the interval before it, did or carried, is carried through it (stepOutOfInterval,
+  * carryThroughInterval), so that the next interval that measures it again finds it where the
+  * body took it, however far that is. */
+void
+carryUnmeasuredJoints (const AlignedInterval& previous, const AlignedInterval& interval, const PartialStructure& partial,
+                       std::vector<GlobalJoint>& global)
+{
+  std::vector<bool> measured (global.size (), false);
+  for (const LocalJoint& joint : partial.joints)
+    measured[joint.global] = true;
+  for (std::size_t g = 0; g < global.size (); ++g)
+    if (!measured[g] && !global[g].tip && global[g].last_frame == interval.interval.begin - 1)
+    {
+      const Eigen::Vector3d entering = stepOutOfInterval (previous, global[g].last_position, true);
+      global[g].last_position = carryThroughInterval (interval, entering, 0).back ();
+      global[g].last_frame = interval.interval.end;
+    }
+}
+
 /** Drops, from every interval's \a partials, the (non-tip) joints of the whole sequence that
   * fewer than \a min_seen intervals measured, and renumbers \a global. Contact cuts a sequence
   * into short intervals whose own non-rigid areas, unpaired with any other interval's, are
@@ -835,6 +856,8 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
       structure.warnings.push_back (name + ": every joint bends less than " + formatDegrees (minimum_bend_)
                                     + " degrees (setMinimumBend); all are kept, though some may be noise");
     identifyJoints (partials.back (), interval.interval.begin, radius, global);
+    if (i > 0)
+      carryUnmeasuredJoints (*intervals_[i - 1], interval, partials.back (), global);
     reportProgress (progress_, "cylinders", i + 1, intervals_.size ());
   }
   const int min_seen = std::min (minimum_intervals_seen_, static_cast<int> (intervals_.size ()));
@@ -908,6 +931,9 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   if (straight > 0 || !united.empty ())
     dropRemovedJoints (parent, tracks, structure);
 
+  // Beyond the paper: a joint that a whole interval did not measure goes where the surface round
+  // it carried it there, not where the fixed-length skeleton's smoothness alone would guess.
+  const std::vector<std::vector<bool>> carried = carryJointsThroughUnmeasuredIntervals (intervals_, structure.is_tip, tracks);
   auto measured = std::make_shared<Skeleton> ();
   int tips = 0, joints = 0;
   for (int j = 0; j < static_cast<int> (parent.size ()); ++j)
@@ -926,6 +952,13 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   optimizer.optimize (structure.skeleton);
   structure.measured = *measured;
   structure.inferred = optimizer.getInferred ();
+  for (std::size_t f = 0; f < carried.size (); ++f)
+    for (std::size_t j = 0; j < carried[f].size (); ++j)
+      if (carried[f][j])
+      {
+        structure.inferred[f][j] = true;
+        ++structure.carried_positions;
+      }
   structure.bone_fit_rms = optimizer.getResidualRms ();
   reportProgress (progress_, "skeleton", 2, 2);
 }

@@ -68,12 +68,14 @@ struct KinematicStructure
     */
   Skeleton skeleton;
   /** \brief The same tree before the bone lengths were fixed: each joint where it was measured
-    * (the centre of rotation of its non-rigid area, or the leaf vertex of a tip), empty where it
-    * was not.
+    * (the centre of rotation of its non-rigid area, or the leaf vertex of a tip) or, through an
+    * interval that did not measure it, where the surface round it carried it
+    * (carryJointsThroughUnmeasuredIntervals ()); empty elsewhere.
     */
   Skeleton measured;
   /** \brief inferred[f][j]: true where joint j was not measured in frame f and its position
-    * comes from the fixed-length skeleton of the neighbouring frames (e.g. a hidden tip).
+    * comes from the fixed-length skeleton of the neighbouring frames (e.g. a hidden tip) or was
+    * carried by the surface (carried_positions).
     */
   std::vector<std::vector<bool>> inferred;
   /** \brief Per joint: true for a tip (a leaf of the body), false for a joint measured as the
@@ -92,6 +94,9 @@ struct KinematicStructure
   /** \brief How many joints of the tree were removed as straight
     * (KinematicEstimator::setMinimumArticulation (), removeStraightJoints ()). */
   int straight_joints_removed = 0;
+  /** \brief How many of the inferred positions were carried by the surface through an
+    * interval that did not measure their joint (carryJointsThroughUnmeasuredIntervals ()). */
+  int carried_positions = 0;
   /** \brief Problems met on the way, in words. */
   std::vector<std::string> warnings;
 };
