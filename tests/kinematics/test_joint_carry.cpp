@@ -159,4 +159,7 @@ TEST (JointCarry, MismatchedInputsThrow)
   EXPECT_THROW (carryJointsThroughUnmeasuredIntervals (intervals, {false, false}, short_tracks), KinematicsException);
   std::swap (intervals[0], intervals[1]);
   EXPECT_THROW (carryJointsThroughUnmeasuredIntervals (intervals, {false, false}, tracks), KinematicsException);
+  JointTracks none;
+  EXPECT_TRUE (carryJointsThroughUnmeasuredIntervals ({}, {false, false}, none).empty ());
+  EXPECT_THROW (carryJointsThroughUnmeasuredIntervals ({}, {false, false}, tracks), KinematicsException);
 }

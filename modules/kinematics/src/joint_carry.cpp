@@ -97,12 +97,12 @@ carryJointsThroughUnmeasuredIntervals (const std::vector<AlignedInterval::ConstP
       if (before && unknownThroughout (tracks, interval.interval, joint))
         fill (interval, joint, stepOutOfInterval (*intervals[i - 1], *before, true), 0);
     }
-    for (std::size_t i = intervals.size () - 1; i-- > 0;)
+    for (std::size_t i = intervals.size (); i-- > 1;)
     {
-      const AlignedInterval& interval = *intervals[i];
+      const AlignedInterval& interval = *intervals[i - 1];
       const Skeleton::Position& after = tracks[interval.interval.end + 1][joint];
       if (after && unknownThroughout (tracks, interval.interval, joint))
-        fill (interval, joint, stepOutOfInterval (*intervals[i + 1], *after, false), interval.frames.size () - 1);
+        fill (interval, joint, stepOutOfInterval (*intervals[i], *after, false), interval.frames.size () - 1);
     }
   }
   return filled;
