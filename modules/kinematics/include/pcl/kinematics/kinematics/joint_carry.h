@@ -40,11 +40,11 @@ stepOutOfInterval (const AlignedInterval& interval, const Eigen::Vector3d& point
 /** \brief Fills \a tracks, for every joint but the tips, through each interval in which it is
   * unknown in every frame, by carryThroughInterval () from where stepOutOfInterval () takes it
   * from the frame next to that interval: forward from earlier intervals first, then backward
-  * from later ones. Beyond the
-  * paper. Contact cuts a sequence into intervals too short for every joint to bend in each, and
-  * a joint that an interval does not measure would otherwise be inferred from the fixed-length
-  * skeleton's smoothness alone over the whole interval, which cannot follow the body for more
-  * than a few frames (a quadruped's shoulder drifted 12% of the diagonal from where it was).
+  * from later ones. Beyond the paper. Contact cuts a sequence into intervals too short for
+  * every joint to bend in each, and a joint that an interval does not measure would otherwise
+  * be inferred from the fixed-length skeleton's smoothness alone over the whole interval,
+  * which cannot follow the body for more than a few frames (a quadruped's shoulder drifted 12%
+  * of the diagonal from where it was).
   * Tips, hidden where a contact hides them, keep their own inference (BoneLengthOptimizer).
   * \param[in] intervals the intervals, contiguous, covering the frames of \a tracks
   * \param[in] is_tip per joint, whether it is a tip (never filled)
