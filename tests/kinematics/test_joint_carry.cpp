@@ -87,13 +87,14 @@ TEST (JointCarry, AJointIsCarriedByItsOwnSegmentThroughIntervalsThatMissIt)
   const std::vector<bool> is_tip = {false, false, true, false};
   JointTracks tracks (kFrames, std::vector<Skeleton::Position> (points.size ()));
   const auto know = [&] (int joint, int f) { tracks[f][joint] = truePosition (points[joint], f); };
-  for (int f = 0; f < 4; ++f)
+  // Intervals: frames 0-3, 4-7 and 8-11.
+  for (int f = 0; f < kIntervalFrames; ++f)
   {
     know (0, f);
     know (2, f);
     know (3, f);
   }
-  for (int f = 8; f < kFrames; ++f)
+  for (int f = 2 * kIntervalFrames; f < kFrames; ++f)
     know (1, f);
   know (3, 5);
 
@@ -118,7 +119,7 @@ TEST (JointCarry, AJointIsCarriedByItsOwnSegmentThroughIntervalsThatMissIt)
   }
   // The bending segment's joint moved with its own segment: the first segment's motion, which a
   // fit of the whole tube would mix in, would have put it far off.
-  const Eigen::Vector3d by_first_segment = screw (0.0, 0.0) * screw (0.05 * 8, 0.02 * 8).inverse () * *tracks[8][1];
+  const Eigen::Vector3d by_first_segment = screw (0.05 * 8, 0.02 * 8).inverse () * *tracks[8][1];
   EXPECT_GT ((by_first_segment - *tracks[0][1]).norm (), 0.1);
 }
 
