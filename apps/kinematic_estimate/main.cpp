@@ -62,6 +62,7 @@ struct Options
   int arap_iterations = GeodesicAligner ().getArapIterations ();
   std::string constraint_weight = "auto";
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
+  int rigidity_passes = GeodesicAligner ().getRigidityPasses ();
   int max_bridged_frames = GeodesicAligner ().getMaxBridgedFrames ();
   double guess_weight = GeodesicAligner ().getGuessWeight ();
   double coordinate_compression = GeodesicAligner ().getCoordinateCompression ();
@@ -225,6 +226,7 @@ alignIntervals (const MeshSequence::ConstPtr& sequence, const std::vector<Interv
   aligner.setArapIterations (options.arap_iterations);
   aligner.setConstraintWeight (constraint_weight);
   aligner.setRefinementRounds (options.refinement_rounds);
+  aligner.setRigidityPasses (options.rigidity_passes);
   aligner.setMaxBridgedFrames (options.max_bridged_frames);
   aligner.setGuessWeight (options.guess_weight);
   aligner.setCoordinateCompression (options.coordinate_compression);
@@ -256,6 +258,7 @@ writeAlignment (const MeshSequence& input, const std::vector<AlignedInterval>& a
                                      {"arap_iterations", options.arap_iterations},
                                      {"constraint_weight", constraint_weight},
                                      {"refinement_rounds", options.refinement_rounds},
+                                     {"rigidity_passes", options.rigidity_passes},
                                      {"max_bridged_frames", options.max_bridged_frames},
                                      {"guess_weight", options.guess_weight},
                                      {"coordinate_compression", options.coordinate_compression}};
@@ -561,6 +564,10 @@ main (int argc, char** argv)
       ->check (CLI::Range (0, 1000));
   step2 ("--refinement-rounds", options.refinement_rounds, "Closest-point ARAP rounds after the geodesic one")
       ->check (CLI::Range (0, 1000));
+  step2 ("--rigidity-passes", options.rigidity_passes,
+         "Alignments of each interval again with the ARAP edges softened where the last one bent the surface, "
+         "so that the reference bends at its joints (0: once, as the paper; each pass costs one alignment)")
+      ->check (CLI::Range (0, 100));
   step2 ("--guess-weight", options.guess_weight,
          "Weight of the distance from the neighbouring frame's position in the match of eq. (5), against "
          "the squared geodesic-coordinate distance per leaf (0: nearest coordinates only, as the paper)")

@@ -345,6 +345,66 @@ TEST (ArapDeformation, BendingACylinderPreservesEdgeLengthsUnlikeLinearEditing)
   EXPECT_LT (output_energy, 0.5 * arap.computeEnergy (naive, targets));
 }
 
+/** Angle (radians) between the tube's axis from ring \a a to ring \a b and from ring \a c to
+  * ring \a d (the centroids of rings of \a segments vertices) in \a p. */
+double
+axisTurn (const Vertices& p, int segments, int a, int b, int c, int d)
+{
+  const auto centroid = [&] (int ring) -> Eigen::RowVector3d {
+    return p.middleRows (ring * segments, segments).colwise ().mean ();
+  };
+  const Eigen::RowVector3d first = (centroid (b) - centroid (a)).normalized ();
+  const Eigen::RowVector3d second = (centroid (d) - centroid (c)).normalized ();
+  return std::acos (std::clamp (first.dot (second), -1.0, 1.0));
+}
+
+TEST (ArapDeformation, SoftEdgesTakeTheBendWhereTheyAre)
+{
+  // The tube of bentCylinder () with its bottom two rings fixed and its top two turned by 90
+  // degrees about a hinge at mid-height, as a limb bends at its joint.
+  const double theta = M_PI / 2.0;
+  BentCylinder c = bentCylinder (theta);
+  const auto mesh = std::make_shared<TriangleMesh> (c.mesh);
+  const double hinge_height = 0.5 * BentCylinder::height;
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd (theta, Eigen::Vector3d::UnitX ()).toRotationMatrix ();
+  const Eigen::RowVector3d hinge (0.0, 0.0, hinge_height);
+  for (std::size_t k = 0; k < c.handles.size (); ++k)
+  {
+    const Eigen::RowVector3d p = mesh->vertices ().row (c.handles[k]);
+    c.targets.row (k) = p.z () < hinge_height ? p : hinge + (p - hinge) * turn.transpose ();
+  }
+  // A soft band round the hinge (rings 18-22 of 40).
+  const Edges& edges = mesh->topology ().edges ();
+  const auto nearHinge = [&] (int v) { return std::abs (mesh->vertices () (v, 2) - hinge_height) < 0.2; };
+  Eigen::VectorXd scales = Eigen::VectorXd::Ones (edges.rows ());
+  for (Eigen::Index e = 0; e < edges.rows (); ++e)
+    if (nearHinge (edges (e, 0)) && nearHinge (edges (e, 1)))
+      scales[e] = 0.01;
+
+  ArapDeformation arap;
+  arap.setInputMesh (mesh);
+  arap.setConstraintVertices (c.handles);
+  arap.setConstraintWeight (100.0);
+  arap.setIterations (300);
+  Vertices uniform;
+  arap.deform (c.targets, uniform);
+  const Eigen::VectorXd unscaled_weights = arap.getEdgeWeights ();
+  arap.setEdgeWeightScales (scales);
+  EXPECT_FALSE (arap.isFactorized ());
+  EXPECT_LT ((arap.getEdgeWeights () - unscaled_weights.cwiseProduct (scales)).norm (), 1e-12);
+  Vertices soft;
+  arap.deform (c.targets, soft);
+
+  // Uniform stiffness spreads the bend along the tube: the two halves of rings 2-15, between
+  // the fixed bottom and the band, turn against each other. The soft band takes the bend and
+  // leaves them nearly straight.
+  const double uniform_turn = axisTurn (uniform, 24, 2, 8, 9, 15);
+  const double soft_turn = axisTurn (soft, 24, 2, 8, 9, 15);
+  EXPECT_GT (uniform_turn, 0.02 * theta) << "uniform " << uniform_turn << ", soft " << soft_turn;
+  EXPECT_LT (soft_turn, 0.5 * uniform_turn) << "uniform " << uniform_turn << ", soft " << soft_turn;
+  EXPECT_LT ((rowsOf (soft, c.handles) - c.targets).rowwise ().norm ().maxCoeff (), 0.01 * BentCylinder::height);
+}
+
 TEST (ArapDeformation, ReusesOneFactorisationAcrossFramesAndIterations)
 {
   const TriangleMesh mesh = synthetic::makeIcosphere (1.0, 2);
@@ -603,6 +663,14 @@ TEST (ArapDeformation, ToleratesObtuseAndDegenerateTriangles)
 
 TEST (ArapDeformation, RejectsBadInput)
 {
+  {
+    ArapDeformation arap;
+    EXPECT_THROW (arap.setEdgeWeightScales (Eigen::VectorXd::Constant (3, 0.0)), KinematicsException);
+    EXPECT_THROW (arap.setEdgeWeightScales (Eigen::VectorXd::Constant (3, std::nan (""))), KinematicsException);
+    arap.setInputMesh (std::make_shared<TriangleMesh> (bentCylinder (1.0).mesh));
+    arap.setEdgeWeightScales (Eigen::VectorXd::Ones (3));  // not one per edge
+    EXPECT_THROW (arap.getEdgeWeights (), KinematicsException);
+  }
   const auto mesh = std::make_shared<TriangleMesh> (synthetic::makeIcosphere (1.0, 1));
   ArapDeformation arap;
   Vertices output;

@@ -342,6 +342,39 @@ TEST_P (RetriangulatedCorrespondence, CompressedCoordinatesKeepTheWholeSweepUnde
   EXPECT_LE (mean (errors), 0.01);
 }
 
+TEST (SoftenedBendScales, SoftenAboveTheMedianBendByItsSquaredRatio)
+{
+  Eigen::VectorXd bend (7);
+  bend << 0.01, 0.02, 0.02, 0.04, 0.08, 0.2, 4.0;  // median 0.04
+  const Eigen::VectorXd scales = softenedBendScales (bend);
+  ASSERT_EQ (scales.size (), 7);
+  for (int e = 0; e < 4; ++e)
+    EXPECT_EQ (scales[e], 1.0) << "edge " << e;
+  EXPECT_NEAR (scales[4], 0.25, 1e-12);
+  EXPECT_NEAR (scales[5], kSmallestBendScale, 1e-12);  // 0.04 would be below the floor
+  EXPECT_NEAR (scales[6], kSmallestBendScale, 1e-12);
+  // A surface that did not bend anywhere stays as it is.
+  EXPECT_EQ (softenedBendScales (Eigen::VectorXd::Zero (5)), Eigen::VectorXd::Ones (5));
+  EXPECT_EQ (softenedBendScales (Eigen::VectorXd ()).size (), 0);
+}
+
+/** Rigidity reweighting (beyond the paper) against one alignment, over a whole sweep: the
+  * reference bends at its joints, not all along its limbs, so its points stay nearer to where
+  * they really went.
+  */
+TEST_P (RetriangulatedCorrespondence, RigidityPassLowersTheErrorOverAWholeSweep)
+{
+  const auto [preset, seed] = GetParam ();
+  GeodesicAligner once;
+  once.setRigidityPasses (0);
+  EXPECT_THROW (once.setRigidityPasses (-1), KinematicsException);
+  const double error_once = mean (retriangulatedCorrespondenceErrors (preset, seed + 30, 40, 40, once));
+  const double error = mean (retriangulatedCorrespondenceErrors (preset, seed + 30, 40, 40));
+  std::printf ("[ figures  ] %s: mean correspondence error %.3f%% with %d rigidity pass(es), %.3f%% without\n",
+               preset.c_str (), 100.0 * error, GeodesicAligner ().getRigidityPasses (), 100.0 * error_once);
+  EXPECT_LT (error, error_once);
+}
+
 INSTANTIATE_TEST_SUITE_P (Bodies, RetriangulatedCorrespondence,
                           ::testing::Values (std::make_pair (std::string ("human"), 232),
                                              std::make_pair (std::string ("quadruped"), 233),

@@ -264,6 +264,19 @@ ArapDeformation::setEdgeWeighting (EdgeWeighting weighting)
   }
 }
 
+void
+ArapDeformation::setEdgeWeightScales (Eigen::VectorXd scales)
+{
+  for (Eigen::Index e = 0; e < scales.size (); ++e)
+    if (!(scales[e] > 0.0) || !std::isfinite (scales[e]))
+      throw KinematicsException ("ArapDeformation: the weight factor of edge " +
+                                 std::to_string (e) + " is " + std::to_string (scales[e]) +
+                                 ", not positive and finite");
+  edge_scales_ = std::move (scales);
+  geometry_.reset ();
+  factor_.reset ();
+}
+
 bool
 ArapDeformation::isFactorized () const
 {
@@ -284,6 +297,15 @@ ArapDeformation::prepareGeometry ()
   geometry->edge_weights = weighting_ == EdgeWeighting::Cotangent
                                ? cotangentWeights (mesh)
                                : Eigen::VectorXd::Ones (topology.edges ().rows ());
+  if (edge_scales_.size () > 0)
+  {
+    if (edge_scales_.size () != topology.edges ().rows ())
+      throw KinematicsException ("ArapDeformation: " + std::to_string (edge_scales_.size ()) +
+                                 " edge weight factors for the " +
+                                 std::to_string (topology.edges ().rows ()) +
+                                 " edges of the reference mesh");
+    geometry->edge_weights.array () *= edge_scales_.array ();
+  }
   geometry->offsets = topology.neighborOffsets ();
   geometry->neighbors = topology.neighbors ();
   const std::size_t half_edge_count = geometry->neighbors.size ();

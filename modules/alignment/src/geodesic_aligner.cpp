@@ -86,6 +86,14 @@ GeodesicAligner::setCoordinateCompression (double fraction)
 }
 
 void
+GeodesicAligner::setRigidityPasses (int passes)
+{
+  if (passes < 0)
+    throw KinematicsException ("GeodesicAligner: the rigidity passes cannot be negative");
+  rigidity_passes_ = passes;
+}
+
+void
 GeodesicAligner::setThreads (int threads)
 {
   if (threads < 0)
@@ -173,9 +181,10 @@ GeodesicAligner::align (std::vector<AlignedInterval>& output)
                                  sequence.source (f), f);
   }
 
+  // Per frame: its leaves, then one deformation per pass.
   progress_total_ = 0;
   for (const Interval& interval : intervals)
-    progress_total_ += 2 * static_cast<std::size_t> (interval.size ());
+    progress_total_ += static_cast<std::size_t> (2 + rigidity_passes_) * static_cast<std::size_t> (interval.size ());
   std::size_t done = 0;
 
   // 5.1: leaves of every frame, strict ones (the leaf count) and the relaxed candidates that
@@ -328,11 +337,24 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
     result.frames = MeshSequence (std::move (meshes));
     result.residuals.assign (static_cast<std::size_t> (interval.size ()), 0.0);
     result.deformed = false;
-    done += static_cast<std::size_t> (interval.size ());
+    done += static_cast<std::size_t> (1 + rigidity_passes_) * static_cast<std::size_t> (interval.size ());
     reportProgress (progress_, "alignment", done, progress_total_);
     return;
   }
-  deformInterval (interval, result, done);
+  // Beyond the paper: each pass softens the edges where the last one bent the surface, so that
+  // the reference bends at its joints rather than all along its limbs.
+  const std::vector<std::string> warnings = result.warnings;
+  const std::vector<GeodesicCoordinates> coordinates
+      = result.leaves.size () >= 2 ? intervalCoordinates (interval, result) : std::vector<GeodesicCoordinates> ();
+  Eigen::VectorXd edge_scales;
+  for (int pass = 0;; ++pass)
+  {
+    result.warnings = warnings;
+    const Eigen::VectorXd bend = deformInterval (interval, result, done, coordinates, edge_scales);
+    if (pass == rigidity_passes_)
+      break;
+    edge_scales = softenedBendScales (bend);
+  }
 }
 
 namespace {
@@ -366,10 +388,73 @@ displacementDisagreement (const MeshTopology& topology, const TriangleMesh& targ
   return disagreement;
 }
 
+/** Adds, per edge of \a topology, the squared angle between the ARAP rotations of its two
+  * vertices: how much the surface bends across it in one frame. */
+void
+addSquaredBends (const MeshTopology& topology, const std::vector<Eigen::Matrix3d>& rotations, Eigen::VectorXd& sum)
+{
+  const Edges& edges = topology.edges ();
+  for (Eigen::Index e = 0; e < edges.rows (); ++e)
+  {
+    const Eigen::Matrix3d relative = rotations[edges (e, 0)].transpose () * rotations[edges (e, 1)];
+    const double angle = std::acos (std::clamp (0.5 * (relative.trace () - 1.0), -1.0, 1.0));
+    sum[e] += angle * angle;
+  }
+}
+
 }  // namespace
 
-void
-GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done)
+Eigen::VectorXd
+softenedBendScales (const Eigen::VectorXd& bend)
+{
+  const double typical = median (std::vector<double> (bend.data (), bend.data () + bend.size ()));
+  Eigen::VectorXd scales = Eigen::VectorXd::Ones (bend.size ());
+  for (Eigen::Index e = 0; e < bend.size (); ++e)
+    if (bend[e] > typical && typical > 0.0)
+      scales[e] = std::max (std::pow (typical / bend[e], 2), kSmallestBendScale);
+  return scales;
+}
+
+std::vector<GeodesicCoordinates>
+GeodesicAligner::intervalCoordinates (const Interval& interval, const AlignedInterval& result) const
+{
+  const MeshSequence& sequence = *sequence_;
+  const int r = result.reference_frame - interval.begin;
+  const TriangleMesh& reference = sequence[result.reference_frame];
+  // A vertex no leaf reaches gets this coordinate: far from every reachable value.
+  const double unreachable = 10.0 * std::sqrt (reference.area ());
+  std::vector<GeodesicCoordinates> coordinates (static_cast<std::size_t> (interval.size ()));
+  std::vector<double> leaf_sums (coordinates.size (), 0.0);
+  parallelFor (interval.size (), threads_, [&] (int t) {
+    std::vector<int> leaves;
+    for (const Leaf& leaf : result.leaves)
+      leaves.push_back (leaf.track[t]);
+    GeodesicDistance geodesic;
+    geodesic.setMethod (GeodesicMethod::FastMarching);
+    geodesic.setInputMesh (sequence[interval.begin + t]);
+    GeodesicCoordinates& x = coordinates[t];
+    x = geodesicCoordinates (geodesic, leaves, unreachable);
+    for (std::size_t a = 0; a < leaves.size (); ++a)
+      for (std::size_t b = 0; b < leaves.size (); ++b)
+        if (a != b && x (leaves[a], static_cast<Eigen::Index> (b)) < unreachable)
+          leaf_sums[t] += x (leaves[a], static_cast<Eigen::Index> (b));
+  });
+  // Each frame's scaled so that its leaf-to-leaf distances sum to the reference's.
+  const double compression = compression_ * reference.boundingBoxDiagonal ();
+  for (std::size_t t = 0; t < coordinates.size (); ++t)
+  {
+    if (leaf_sums[t] > 0.0 && leaf_sums[r] > 0.0)
+      coordinates[t] *= leaf_sums[r] / leaf_sums[t];
+    if (compression > 0.0)
+      compressCoordinates (coordinates[t], compression);
+  }
+  return coordinates;
+}
+
+Eigen::VectorXd
+GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done,
+                                 const std::vector<GeodesicCoordinates>& coordinates,
+                                 const Eigen::VectorXd& edge_scales)
 {
   const MeshSequence& sequence = *sequence_;
   const int size = interval.size ();
@@ -377,37 +462,7 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   const TriangleMesh& reference = sequence[result.reference_frame];
   const auto reference_ptr = std::make_shared<const TriangleMesh> (reference);
   const int n = reference.vertexCount ();
-  const std::size_t leaf_count = result.leaves.size ();
-  const bool geodesic_matching = leaf_count >= 2;
-  // A vertex no leaf reaches gets this coordinate: far from every reachable value.
-  const double unreachable = 10.0 * std::sqrt (reference.area ());
-
-  // Eq. (4) for one frame, scaled so that its leaf-to-leaf distances sum to the reference's.
-  const auto coordinatesOf = [&] (GeodesicDistance& geodesic, int t, double& leaf_sum) {
-    std::vector<int> leaves;
-    for (const Leaf& leaf : result.leaves)
-      leaves.push_back (leaf.track[t]);
-    geodesic.setInputMesh (sequence[interval.begin + t]);
-    GeodesicCoordinates x = geodesicCoordinates (geodesic, leaves, unreachable);
-    leaf_sum = 0.0;
-    for (std::size_t a = 0; a < leaves.size (); ++a)
-      for (std::size_t b = 0; b < leaves.size (); ++b)
-        if (a != b && x (leaves[a], static_cast<Eigen::Index> (b)) < unreachable)
-          leaf_sum += x (leaves[a], static_cast<Eigen::Index> (b));
-    return x;
-  };
-
-  double reference_leaf_sum = 0.0;
-  GeodesicCoordinates reference_coordinates;
-  if (geodesic_matching)
-  {
-    GeodesicDistance geodesic;
-    geodesic.setMethod (GeodesicMethod::FastMarching);
-    reference_coordinates = coordinatesOf (geodesic, r, reference_leaf_sum);
-  }
-  const double compression = compression_ * reference.boundingBoxDiagonal ();
-  if (compression > 0.0 && geodesic_matching)
-    compressCoordinates (reference_coordinates, compression);
+  const bool geodesic_matching = !coordinates.empty ();
   // Geodesic coordinates locate a vertex only in a piece with two leaves or more; the others
   // follow closest points alone.
   const std::vector<int>& component_of = reference.topology ().componentOf ();
@@ -432,6 +487,7 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   arap.setConstraintVertices (all);
   arap.setConstraintWeight (constraint_weight_);
   arap.setIterations (arap_iterations_);
+  arap.setEdgeWeightScales (edge_scales);
   arap.factorize ();
 
   double edge_sum = 0.0;
@@ -453,9 +509,10 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   // its neighbour's result. The two chains share only the factorisation (ArapDeformation
   // copies) and read-only inputs, so they run on two threads.
   std::atomic<int> heavy_rejection_frames{0};
+  Eigen::VectorXd forward_bends = Eigen::VectorXd::Zero (reference.topology ().edges ().rows ());
+  Eigen::VectorXd backward_bends = forward_bends;
   const auto runChain = [&] (int step) {
-    GeodesicDistance geodesic;
-    geodesic.setMethod (GeodesicMethod::FastMarching);
+    Eigen::VectorXd& bends = step > 0 ? forward_bends : backward_bends;
     // Shares the factorisation; each deformation starts from the rotations of the one before
     // (the neighbouring frame's, or the last round's), which moved little.
     ArapDeformation chain_arap = arap;
@@ -478,15 +535,10 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         projection.project (guess, targets);
       else
       {
-        double leaf_sum = 0.0;
-        GeodesicCoordinates x = coordinatesOf (geodesic, t, leaf_sum);
-        if (leaf_sum > 0.0 && reference_leaf_sum > 0.0)
-          x *= reference_leaf_sum / leaf_sum;
-        if (compression > 0.0)
-          compressCoordinates (x, compression);
         Eigen::VectorXi match;
         Eigen::VectorXd distance;
-        matchNearGuess (reference_coordinates, x, target.vertices (), guess, guess_weight_, match, distance);
+        matchNearGuess (coordinates[r], coordinates[t], target.vertices (), guess, guess_weight_, match,
+                        distance);
         const std::vector<double> displacement = displacementDisagreement (reference.topology (), target, match, guess);
         const double distance_limit =
             rejection_factor_ * std::max (median (std::vector<double> (distance.data (), distance.data () + n)), mean_edge);
@@ -524,6 +576,7 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         deformed = std::move (refined);
       }
       result.residuals[t] = projection.meanDistance (deformed);
+      addSquaredBends (reference.topology (), chain_arap.getRotations (), bends);
       positions[t] = std::move (deformed);
       frameDone ();
     }
@@ -571,6 +624,8 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
     meshes.push_back (reference.withVertices (std::move (positions[t])));
   result.frames = MeshSequence (std::move (meshes));
   result.deformed = true;
+  const Eigen::VectorXd squared = (forward_bends + backward_bends) / std::max (size - 1, 1);
+  return squared.cwiseSqrt ();
 }
 
 }  // namespace kinematics

@@ -172,6 +172,20 @@ public:
   EdgeWeighting
   getEdgeWeighting () const { return weighting_; }
 
+  /** \brief Sets one factor per edge of the reference topology's edges () that multiplies its
+    * weight w_ij (empty, the default: all 1). Lower factors make the surface softer there:
+    * GeodesicAligner lowers them where the surface bends, so that the reference bends at its
+    * joints rather than along its rigid parts. Invalidates the factorisation.
+    * \throws KinematicsException when a factor is not positive and finite (the edge count is
+    * checked against the mesh by factorize () and getEdgeWeights ()).
+    */
+  void
+  setEdgeWeightScales (Eigen::VectorXd scales);
+
+  /** \brief The per-edge weight factors (empty: all 1). */
+  const Eigen::VectorXd&
+  getEdgeWeightScales () const { return edge_scales_; }
+
   /** \brief Builds and factors the system matrix now, unless it is up to date (deform()
     * does this on demand; calling it first separates the one-off cost from the per-frame one).
     * \throws KinematicsException when there is no mesh, a constraint index is out of range,
@@ -235,8 +249,8 @@ public:
   computeEnergy (const Vertices& positions, const Vertices& targets);
 
   /** \brief The weight of each edge of the reference topology's edges(), as used (after
-    * clamping; no factorisation needed).
-    * \throws KinematicsException when there is no mesh.
+    * clamping and the factors of setEdgeWeightScales (); no factorisation needed).
+    * \throws KinematicsException when there is no mesh, or the factors are not one per edge.
     */
   Eigen::VectorXd
   getEdgeWeights ();
@@ -273,6 +287,7 @@ private:
   int iterations_ = 10;
   bool warm_start_ = false;
   EdgeWeighting weighting_ = EdgeWeighting::Cotangent;
+  Eigen::VectorXd edge_scales_;
   int factorization_count_ = 0;
   std::shared_ptr<const Geometry> geometry_;
   std::shared_ptr<const Factor> factor_;

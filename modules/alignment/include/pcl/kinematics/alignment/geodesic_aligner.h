@@ -52,6 +52,9 @@ namespace kinematics {
   *   from the previous round), and ARAP runs again from it, its rotations warm-started from
   *   the last round's; many short rounds (16 of one iteration) do better than a few long ones
   *   at the same cost;
+  * - a rigidity pass (getRigidityPasses ()): the interval is aligned again with the ARAP
+  *   edges softened where the first alignment bent the surface (softenedBendScales ()), so
+  *   that the reference bends at its joints rather than all along its limbs;
   * - lambda is small (0.03): the reference's rigidity averages the scatter of the matches.
   *   The best value depends on the body (a stiffer reference lets a bent limb slide along its
   *   axis, a softer one lets a trunk slide round): kinematic_estimate --constraint-weight auto
@@ -254,6 +257,22 @@ public:
   double
   getCoordinateCompression () const { return compression_; }
 
+  /** \brief Passes of rigidity reweighting after the first alignment of an interval (default
+    * 1; 0: none, as the paper). Each pass measures, per edge, the RMS angle between its two
+    * vertices' ARAP rotations over the interval's frames, scales the edge's weight by
+    * softenedBendScales () of it and aligns the interval again: the reference becomes soft where
+    * it bent and stays stiff elsewhere, so that it bends at its joints rather than all along
+    * its limbs (an iteratively reweighted fit of a piecewise-rigid deformation). Each pass
+    * costs one more alignment.
+    * \throws KinematicsException when negative.
+    */
+  void
+  setRigidityPasses (int passes);
+
+  /** \brief Passes of rigidity reweighting (default 1). */
+  int
+  getRigidityPasses () const { return rigidity_passes_; }
+
   /** \brief Threads (default 0: all hardware threads; 1: none besides the caller). The two
     * chains of frames on either side of the reference run in parallel, and so do the frames'
     * leaf detection (and mu, when it is computed here); results do not depend on it.
@@ -288,8 +307,16 @@ public:
 private:
   void
   alignInterval (const Interval& interval, AlignedInterval& result, std::size_t& done);
-  void
-  deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done);
+  /** Eq. (4) for every frame of the interval (its leaves' tracks in \a result), each frame's
+    * scaled so that its leaf-to-leaf distances sum to the reference's, and compressed. */
+  std::vector<GeodesicCoordinates>
+  intervalCoordinates (const Interval& interval, const AlignedInterval& result) const;
+  /** Deforms the reference onto the interval's frames, matching by \a coordinates (from
+    * intervalCoordinates (); empty: closest points alone), with the ARAP edge weights scaled
+    * by \a edge_scales (empty: unscaled); returns the RMS bend of every edge over the frames. */
+  Eigen::VectorXd
+  deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done,
+                  const std::vector<GeodesicCoordinates>& coordinates, const Eigen::VectorXd& edge_scales);
 
   MeshSequence::ConstPtr sequence_;
   std::vector<Interval> intervals_;
@@ -305,6 +332,7 @@ private:
   double rejection_factor_ = 3.0;
   double guess_weight_ = 1.0;
   double compression_ = 0.0;
+  int rigidity_passes_ = 1;
   int threads_ = 0;
   ProgressCallback progress_;
   std::vector<int> leaf_counts_;
@@ -312,6 +340,21 @@ private:
   std::vector<std::vector<LeafCandidate>> relaxed_;
   std::size_t progress_total_ = 0;
 };
+
+/** \brief The smallest factor softenedBendScales () gives an edge: the reference is at most
+  * ten times softer at its joints than along its rigid parts. */
+constexpr double kSmallestBendScale = 0.1;
+
+/** \brief Per edge, the factor of its ARAP weight for the next rigidity pass of
+  * GeodesicAligner, from its RMS \a bend (radians) in the last: (typical / bend)^2 where the
+  * bend exceeds typical, the median over the edges (the bend of the rigid surface, which
+  * covers most of a body), 1 elsewhere, never below kSmallestBendScale. These are the weights
+  * of an iteratively reweighted least-squares step for a penalty that grows like the logarithm
+  * of the bend: it favours deformations that bend at a few places (joints) and keep the rest
+  * rigid, where the quadratic ARAP energy spreads every bend along the limb.
+  */
+Eigen::VectorXd
+softenedBendScales (const Eigen::VectorXd& bend);
 
 /** \brief Eq. (4): the geodesic coordinates of every vertex of \a mesh, its distances to the
   * \a leaves (one single-source solve per leaf with \a geodesic, set to \a mesh). A vertex
