@@ -375,6 +375,33 @@ TEST_P (RetriangulatedCorrespondence, RigidityPassLowersTheErrorOverAWholeSweep)
   EXPECT_LT (error, error_once);
 }
 
+/** An interval too short for the pass is aligned once: the same result as without it, while a
+  * long enough one changes. */
+TEST (GeodesicAligner, AShortIntervalIsAlignedOnce)
+{
+  const synthetic::SyntheticSequence sequence = generate ("human", 271, false);
+  const MeshSequence::Ptr frames = window (sequence, kRigidityPassMinimumFrames);
+  const auto alignedFrames = [&] (int last, int passes) {
+    GeodesicAligner aligner;
+    aligner.setInputSequence (frames);
+    aligner.setIntervals ({{0, last}});
+    aligner.setRigidityPasses (passes);
+    std::vector<AlignedInterval> aligned;
+    aligner.align (aligned);
+    return aligned.at (0).frames;
+  };
+  const auto largestDifference = [] (const MeshSequence& a, const MeshSequence& b) {
+    double largest = 0.0;
+    for (int f = 0; f < a.size (); ++f)
+      largest = std::max (largest, (a[f].vertices () - b[f].vertices ()).cwiseAbs ().maxCoeff ());
+    return largest;
+  };
+  const int short_last = kRigidityPassMinimumFrames - 2;
+  EXPECT_EQ (largestDifference (alignedFrames (short_last, 0), alignedFrames (short_last, 1)), 0.0);
+  const int long_last = kRigidityPassMinimumFrames - 1;
+  EXPECT_GT (largestDifference (alignedFrames (long_last, 0), alignedFrames (long_last, 1)), 1e-6);
+}
+
 INSTANTIATE_TEST_SUITE_P (Bodies, RetriangulatedCorrespondence,
                           ::testing::Values (std::make_pair (std::string ("human"), 232),
                                              std::make_pair (std::string ("quadruped"), 233),

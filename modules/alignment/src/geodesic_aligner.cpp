@@ -346,15 +346,19 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   const std::vector<std::string> warnings = result.warnings;
   const std::vector<GeodesicCoordinates> coordinates
       = result.leaves.size () >= 2 ? intervalCoordinates (interval, result) : std::vector<GeodesicCoordinates> ();
+  // Over a few frames the bends are the first alignment's noise rather than the body's.
+  const int passes = interval.size () >= kRigidityPassMinimumFrames ? rigidity_passes_ : 0;
   Eigen::VectorXd edge_scales;
   for (int pass = 0;; ++pass)
   {
     result.warnings = warnings;
     const Eigen::VectorXd bend = deformInterval (interval, result, done, coordinates, edge_scales);
-    if (pass == rigidity_passes_)
+    if (pass == passes)
       break;
     edge_scales = softenedBendScales (bend);
   }
+  done += static_cast<std::size_t> (rigidity_passes_ - passes) * static_cast<std::size_t> (interval.size ());
+  reportProgress (progress_, "alignment", done, progress_total_);
 }
 
 namespace {

@@ -263,7 +263,8 @@ public:
     * softenedBendScales () of it and aligns the interval again: the reference becomes soft where
     * it bent and stays stiff elsewhere, so that it bends at its joints rather than all along
     * its limbs (an iteratively reweighted fit of a piecewise-rigid deformation). Each pass
-    * costs one more alignment.
+    * costs one more alignment. Intervals of fewer than kRigidityPassMinimumFrames frames are
+    * aligned once.
     * \throws KinematicsException when negative.
     */
   void
@@ -340,6 +341,11 @@ private:
   std::vector<std::vector<LeafCandidate>> relaxed_;
   std::size_t progress_total_ = 0;
 };
+
+/** \brief Intervals shorter than this many frames are aligned once whatever
+  * GeodesicAligner::getRigidityPasses () says: over a few frames the bends that the pass reads
+  * are the first alignment's noise (TVMC thomas, intervals of 3 frames, doc/alignment.md). */
+constexpr int kRigidityPassMinimumFrames = 5;
 
 /** \brief The smallest factor softenedBendScales () gives an edge: the reference is at most
   * ten times softer at its joints than along its rigid parts. */
