@@ -567,7 +567,8 @@ stageCase ()
 /** Step II per frame, wall time: GeodesicAligner::align over one 9-frame interval, divided by 9.
   * First argument 0: Step I's mu reused (as the paper and kinematic_estimate do), 1: mu
   * computed here too; second: the closest-point rounds (default 16); third: threads (the two
-  * chains either side of the reference run in parallel with 2). */
+  * chains either side of the reference run in parallel with 2); fourth: rigidity passes
+  * (default 1: the interval is aligned twice). */
 void
 BM_GeodesicAlignerPerFrame (benchmark::State& state)
 {
@@ -577,6 +578,7 @@ BM_GeodesicAlignerPerFrame (benchmark::State& state)
   aligner.setArapIterations (10);
   aligner.setRefinementRounds (static_cast<int> (state.range (1)));
   aligner.setThreads (static_cast<int> (state.range (2)));
+  aligner.setRigidityPasses (static_cast<int> (state.range (3)));
   if (state.range (0) == 0)
     aligner.setMu (c.mu);
   std::vector<AlignedInterval> aligned;
@@ -597,14 +599,15 @@ BM_GeodesicAlignerPerFrame (benchmark::State& state)
   state.counters["residual_%diag"] = 100.0 * residual / (*c.frames)[0].boundingBoxDiagonal ();
   state.SetLabel (std::string (state.range (0) == 0 ? "mu from Step I" : "mu computed") + ", " +
                   std::to_string (state.range (1)) + " closest-point rounds, " + std::to_string (state.range (2)) +
-                  " threads");
+                  " threads, " + std::to_string (state.range (3)) + " rigidity passes");
 }
 BENCHMARK (BM_GeodesicAlignerPerFrame)
-    ->Args ({0, 16, 1})
-    ->Args ({0, 16, 2})
-    ->Args ({0, 0, 1})
-    ->Args ({0, 4, 2})
-    ->Args ({1, 16, 2})
+    ->Args ({0, 16, 1, 0})
+    ->Args ({0, 16, 2, 0})
+    ->Args ({0, 16, 2, 1})
+    ->Args ({0, 0, 1, 0})
+    ->Args ({0, 4, 2, 0})
+    ->Args ({1, 16, 2, 0})
     ->Unit (benchmark::kMillisecond)
     ->UseRealTime ()
     ->Iterations (2);
