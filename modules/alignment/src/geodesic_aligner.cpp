@@ -443,7 +443,7 @@ GeodesicAligner::intervalCoordinates (const Interval& interval, const AlignedInt
         if (a != b && x (leaves[a], static_cast<Eigen::Index> (b)) < unreachable)
           leaf_sums[t] += x (leaves[a], static_cast<Eigen::Index> (b));
   });
-  // Each frame's scaled so that its leaf-to-leaf distances sum to the reference's.
+  // Each frame is scaled so that its leaf-to-leaf distances sum to the reference's.
   const double compression = compression_ * reference.boundingBoxDiagonal ();
   for (std::size_t t = 0; t < coordinates.size (); ++t)
   {

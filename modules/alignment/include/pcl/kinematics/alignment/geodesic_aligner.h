@@ -308,7 +308,7 @@ public:
 private:
   void
   alignInterval (const Interval& interval, AlignedInterval& result, std::size_t& done);
-  /** Eq. (4) for every frame of the interval (its leaves' tracks in \a result), each frame's
+  /** Eq. (4) for every frame of the interval (its leaves' tracks in \a result), each frame
     * scaled so that its leaf-to-leaf distances sum to the reference's, and compressed. */
   std::vector<GeodesicCoordinates>
   intervalCoordinates (const Interval& interval, const AlignedInterval& result) const;
