@@ -566,7 +566,8 @@ main (int argc, char** argv)
       ->check (CLI::Range (0, 1000));
   step2 ("--rigidity-passes", options.rigidity_passes,
          "Alignments of each interval again with the ARAP edges softened where the last one bent the surface, "
-         "so that the reference bends at its joints (0: once, as the paper; each pass costs one alignment)")
+         "so that the reference bends at its joints (0: once, as the paper; each pass costs one alignment; "
+         "intervals of fewer than " + std::to_string (kRigidityPassMinimumFrames) + " frames are aligned once)")
       ->check (CLI::Range (0, 100));
   step2 ("--guess-weight", options.guess_weight,
          "Weight of the distance from the neighbouring frame's position in the match of eq. (5), against "
