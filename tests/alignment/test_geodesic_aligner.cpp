@@ -386,8 +386,11 @@ TEST (GeodesicAligner, AShortIntervalIsAlignedOnce)
     aligner.setInputSequence (frames);
     aligner.setIntervals ({{0, last}});
     aligner.setRigidityPasses (passes);
+    Progress final_report;
+    aligner.setProgressCallback ([&] (const Progress& p) { final_report = p; });
     std::vector<AlignedInterval> aligned;
     aligner.align (aligned);
+    EXPECT_EQ (final_report.done, final_report.total) << "frames 0-" << last << ", " << passes << " passes";
     return aligned.at (0).frames;
   };
   const auto largestDifference = [] (const MeshSequence& a, const MeshSequence& b) {

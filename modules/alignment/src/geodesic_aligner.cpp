@@ -181,10 +181,10 @@ GeodesicAligner::align (std::vector<AlignedInterval>& output)
                                  sequence.source (f), f);
   }
 
-  // Per frame: its leaves, then one deformation per pass.
+  // Per frame: its leaves, then one deformation per alignment.
   progress_total_ = 0;
   for (const Interval& interval : intervals)
-    progress_total_ += static_cast<std::size_t> (2 + rigidity_passes_) * static_cast<std::size_t> (interval.size ());
+    progress_total_ += static_cast<std::size_t> (2 + rigidityPassesOf (interval)) * static_cast<std::size_t> (interval.size ());
   std::size_t done = 0;
 
   // 5.1: leaves of every frame, strict ones (the leaf count) and the relaxed candidates that
@@ -337,7 +337,7 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
     result.frames = MeshSequence (std::move (meshes));
     result.residuals.assign (static_cast<std::size_t> (interval.size ()), 0.0);
     result.deformed = false;
-    done += static_cast<std::size_t> (1 + rigidity_passes_) * static_cast<std::size_t> (interval.size ());
+    done += static_cast<std::size_t> (1 + rigidityPassesOf (interval)) * static_cast<std::size_t> (interval.size ());
     reportProgress (progress_, "alignment", done, progress_total_);
     return;
   }
@@ -346,8 +346,7 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   const std::vector<std::string> warnings = result.warnings;
   const std::vector<GeodesicCoordinates> coordinates
       = result.leaves.size () >= 2 ? intervalCoordinates (interval, result) : std::vector<GeodesicCoordinates> ();
-  // Over a few frames the bends are the first alignment's noise rather than the body's.
-  const int passes = interval.size () >= kRigidityPassMinimumFrames ? rigidity_passes_ : 0;
+  const int passes = rigidityPassesOf (interval);
   Eigen::VectorXd edge_scales;
   for (int pass = 0;; ++pass)
   {
@@ -357,8 +356,13 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
       break;
     edge_scales = softenedBendScales (bend);
   }
-  done += static_cast<std::size_t> (rigidity_passes_ - passes) * static_cast<std::size_t> (interval.size ());
-  reportProgress (progress_, "alignment", done, progress_total_);
+}
+
+int
+GeodesicAligner::rigidityPassesOf (const Interval& interval) const
+{
+  // Over a few frames the bends are the first alignment's noise rather than the body's.
+  return interval.size () >= kRigidityPassMinimumFrames ? rigidity_passes_ : 0;
 }
 
 namespace {

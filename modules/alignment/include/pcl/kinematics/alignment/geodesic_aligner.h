@@ -308,6 +308,9 @@ public:
 private:
   void
   alignInterval (const Interval& interval, AlignedInterval& result, std::size_t& done);
+  /** The rigidity passes \a interval gets: none below kRigidityPassMinimumFrames frames. */
+  int
+  rigidityPassesOf (const Interval& interval) const;
   /** Eq. (4) for every frame of the interval (its leaves' tracks in \a result), each frame
     * scaled so that its leaf-to-leaf distances sum to the reference's, and compressed. */
   std::vector<GeodesicCoordinates>
