@@ -62,6 +62,7 @@ struct Options
   int arap_iterations = GeodesicAligner ().getArapIterations ();
   std::string constraint_weight = "auto";
   int refinement_rounds = GeodesicAligner ().getRefinementRounds ();
+  double refinement_relaxation = GeodesicAligner ().getRefinementRelaxation ();
   int rigidity_passes = GeodesicAligner ().getRigidityPasses ();
   int max_bridged_frames = GeodesicAligner ().getMaxBridgedFrames ();
   double guess_weight = GeodesicAligner ().getGuessWeight ();
@@ -226,6 +227,7 @@ alignIntervals (const MeshSequence::ConstPtr& sequence, const std::vector<Interv
   aligner.setArapIterations (options.arap_iterations);
   aligner.setConstraintWeight (constraint_weight);
   aligner.setRefinementRounds (options.refinement_rounds);
+  aligner.setRefinementRelaxation (options.refinement_relaxation);
   aligner.setRigidityPasses (options.rigidity_passes);
   aligner.setMaxBridgedFrames (options.max_bridged_frames);
   aligner.setGuessWeight (options.guess_weight);
@@ -258,6 +260,7 @@ writeAlignment (const MeshSequence& input, const std::vector<AlignedInterval>& a
                                      {"arap_iterations", options.arap_iterations},
                                      {"constraint_weight", constraint_weight},
                                      {"refinement_rounds", options.refinement_rounds},
+                                     {"refinement_relaxation", options.refinement_relaxation},
                                      {"rigidity_passes", options.rigidity_passes},
                                      {"max_bridged_frames", options.max_bridged_frames},
                                      {"guess_weight", options.guess_weight},
@@ -564,6 +567,17 @@ main (int argc, char** argv)
       ->check (CLI::Range (0, 1000));
   step2 ("--refinement-rounds", options.refinement_rounds, "Closest-point ARAP rounds after the geodesic one")
       ->check (CLI::Range (0, 1000));
+  step2 ("--refinement-relaxation", options.refinement_relaxation,
+         "Over-relaxation of the closest-point rounds: each round but the last moves the surface this many "
+         "times as far as its ARAP iteration did (1: plain rounds)")
+      ->check (apps::validatorFrom (
+          [] (const std::string& text) {
+            double factor = 0.0;
+            if (!apps::parseNumber (text, factor))
+              throw std::invalid_argument ("not a number: " + text);
+            GeodesicAligner ().setRefinementRelaxation (factor);
+          },
+          "FLOAT in (0, 2)"));
   step2 ("--rigidity-passes", options.rigidity_passes,
          "Alignments of each interval again with the ARAP edges softened where the last one bent the surface, "
          "so that the reference bends at its joints (0: once, as the paper; each pass costs one alignment; "

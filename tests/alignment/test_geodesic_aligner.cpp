@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <random>
 #include <string>
@@ -373,6 +374,22 @@ TEST_P (RetriangulatedCorrespondence, RigidityPassLowersTheErrorOverAWholeSweep)
   std::printf ("[ figures  ] %s: mean correspondence error %.3f%% with %d rigidity pass(es), %.3f%% without\n",
                preset.c_str (), 100.0 * error, GeodesicAligner ().getRigidityPasses (), 100.0 * error_once);
   EXPECT_LT (error, error_once);
+}
+
+/** Over-relaxed closest-point rounds (beyond the paper) against plain ones, over a whole sweep:
+  * the rounds converge linearly, so the longer steps end nearer to where the points went. */
+TEST_P (RetriangulatedCorrespondence, OverRelaxedRoundsLowerTheErrorOverAWholeSweep)
+{
+  const auto [preset, seed] = GetParam ();
+  GeodesicAligner plain;
+  plain.setRefinementRelaxation (1.0);
+  for (const double wrong : {0.0, -1.0, 2.0, std::numeric_limits<double>::quiet_NaN ()})
+    EXPECT_THROW (plain.setRefinementRelaxation (wrong), KinematicsException) << wrong;
+  const double error_plain = mean (retriangulatedCorrespondenceErrors (preset, seed + 40, 40, 40, plain));
+  const double error = mean (retriangulatedCorrespondenceErrors (preset, seed + 40, 40, 40));
+  std::printf ("[ figures  ] %s: mean correspondence error %.3f%% with relaxation %.1f, %.3f%% with 1\n",
+               preset.c_str (), 100.0 * error, GeodesicAligner ().getRefinementRelaxation (), 100.0 * error_plain);
+  EXPECT_LT (error, error_plain);
 }
 
 /** An interval too short for the pass is aligned once: the same result as without it, while a

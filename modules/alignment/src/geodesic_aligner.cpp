@@ -70,6 +70,15 @@ GeodesicAligner::setRefinementIterations (int iterations)
 }
 
 void
+GeodesicAligner::setRefinementRelaxation (double factor)
+{
+  if (!(factor > 0.0 && factor < 2.0))
+    throw KinematicsException ("GeodesicAligner: the refinement relaxation must lie in (0, 2), not " +
+                               std::to_string (factor));
+  relaxation_ = factor;
+}
+
+void
 GeodesicAligner::setGuessWeight (double weight)
 {
   if (!(weight >= 0.0) || !std::isfinite (weight))
@@ -581,6 +590,11 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         projection.projectFrom (deformed, hints, closest);
         Vertices refined;
         chain_arap.deform (closest, refined, deformed);
+        // Over-relaxation: the rounds converge linearly, each moving the surface about 0.9 times
+        // as far as the one before, so a longer step gets further at the same cost. The last
+        // round is not extrapolated: the result is an ARAP solution to its closest points.
+        if (round + 1 < refinement_rounds_)
+          refined = deformed + relaxation_ * (refined - deformed);
         deformed = std::move (refined);
       }
       result.residuals[t] = projection.meanDistance (deformed);

@@ -16,6 +16,10 @@
 namespace pcl {
 namespace kinematics {
 
+/** \brief Default over-relaxation of GeodesicAligner's closest-point rounds (1: plain rounds;
+  * figures in doc/alignment.md). */
+constexpr double kDefaultRefinementRelaxation = 1.8;
+
 /** \brief Step II of Mukasa et al. (2014, section 5): time-coherent meshes per interval.
   *
   * For every interval: leaves (local maxima of mu, LeafDetector) in every frame, tracked from
@@ -51,7 +55,8 @@ namespace kinematics {
   *   the target surface to the current result (SurfaceProjection::projectFrom, warm-started
   *   from the previous round), and ARAP runs again from it, its rotations warm-started from
   *   the last round's; many short rounds (16 of one iteration) do better than a few long ones
-  *   at the same cost;
+  *   at the same cost, and each round but the last steps getRefinementRelaxation () times as far
+  *   as its ARAP iteration went (over-relaxation, beyond the paper);
   * - a rigidity pass (getRigidityPasses ()): the interval is aligned again with the ARAP
   *   edges softened where the first alignment bent the surface (softenedBendScales ()), so
   *   that the reference bends at its joints rather than all along its limbs;
@@ -208,6 +213,19 @@ public:
   int
   getRefinementRounds () const { return refinement_rounds_; }
 
+  /** \brief Over-relaxation of the closest-point rounds (default kDefaultRefinementRelaxation):
+    * each round but the last moves the surface this many times as far as its ARAP iteration
+    * did (1: plain rounds). The rounds converge linearly, so the longer steps reach in 16 rounds
+    * what plain ones reach in more (doc/alignment.md).
+    * \throws KinematicsException unless in (0, 2).
+    */
+  void
+  setRefinementRelaxation (double factor);
+
+  /** \brief Over-relaxation of the closest-point rounds. */
+  double
+  getRefinementRelaxation () const { return relaxation_; }
+
   /** \brief ARAP iterations of each refinement round (default 1).
     * \throws KinematicsException when below 1.
     */
@@ -333,6 +351,7 @@ private:
   double constraint_weight_ = 0.03;
   int refinement_rounds_ = 16;
   int refinement_iterations_ = 1;
+  double relaxation_ = kDefaultRefinementRelaxation;
   double rejection_factor_ = 3.0;
   double guess_weight_ = 1.0;
   double compression_ = 0.0;
