@@ -67,11 +67,11 @@ constexpr double kDefaultRefinementRelaxation = 1.8;
   *   bone lengths best (doc/kinematics.md).
   *
   * Measured (tests/alignment, seeds not used for tuning): correspondence error after
-  * re-triangulation on 16-frame windows of 60-frame generated motions, mean 0.09-0.27% and
-  * median 0.07-0.19% of the bounding-box diagonal (human, quadruped, octopus); over whole
-  * 40-frame sweeps, mean 0.16-0.58% and median 0.13-0.49% (nearest coordinates alone: 2.0% and
-  * 1.1% on the human). Distance of the deformed reference to the target surface 0.06-0.10% at
-  * noise 0, about 0.35% at noise 0.005. Bodies with only two leaves (the snake) leave the
+  * re-triangulation on 16-frame windows of 60-frame generated motions, mean 0.07-0.19% and
+  * median 0.06-0.13% of the bounding-box diagonal (human, quadruped, octopus); over whole
+  * 40-frame sweeps, mean 0.13-0.48% and median 0.10-0.37% (nearest coordinates alone: 2.0% and
+  * 1.1% on the human). Distance of the deformed reference to the target surface 0.05-0.07% at
+  * noise 0, about 0.34% at noise 0.005. Bodies with only two leaves (the snake) leave the
   * rotation about the body's axis undetermined (mean error about 1%).
   *
   * An interval whose frames already share the reference's connectivity is passed through
