@@ -385,10 +385,12 @@ TEST_P (RetriangulatedCorrespondence, OverRelaxedRoundsLowerTheErrorOverAWholeSw
   plain.setRefinementRelaxation (1.0);
   for (const double wrong : {0.0, -1.0, 2.0, std::numeric_limits<double>::quiet_NaN ()})
     EXPECT_THROW (plain.setRefinementRelaxation (wrong), KinematicsException) << wrong;
+  GeodesicAligner relaxed;
+  relaxed.setRefinementRelaxation (1.8);
   const double error_plain = mean (retriangulatedCorrespondenceErrors (preset, seed + 40, 40, 40, plain));
-  const double error = mean (retriangulatedCorrespondenceErrors (preset, seed + 40, 40, 40));
-  std::printf ("[ figures  ] %s: mean correspondence error %.3f%% with relaxation %.1f, %.3f%% with 1\n",
-               preset.c_str (), 100.0 * error, GeodesicAligner ().getRefinementRelaxation (), 100.0 * error_plain);
+  const double error = mean (retriangulatedCorrespondenceErrors (preset, seed + 40, 40, 40, relaxed));
+  std::printf ("[ figures  ] %s: mean correspondence error %.3f%% with relaxation 1.8, %.3f%% with 1\n",
+               preset.c_str (), 100.0 * error, 100.0 * error_plain);
   EXPECT_LT (error, error_plain);
 }
 

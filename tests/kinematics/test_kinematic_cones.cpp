@@ -255,15 +255,14 @@ INSTANTIATE_TEST_SUITE_P (Bodies, KinematicConesOnBodies, ::testing::ValuesIn (b
 // 111-116 were not used for anything else. Measured (bending limb joints in or within 2% of a
 // non-rigid area / inside cones; non-rigid areas within 3% of a joint / all):
 //                         leaves  theta_r  auto: joints  near     1.2: joints  near
-//   human 111 clean         5      1.45         8/13    11/21          13/13   2/9
-//   human 112 noisy         5      1.45         8/13    11/19          12/13   5/11
-//   quadruped 113 clean     6      1.75        11/17    15/16          14/17   5/9
-//   quadruped 114 noisy     6      1.6         12/17    13/16          16/17   4/8
-//   octopus 115 clean       9      1.6         21/24    24/31          23/24  10/17
-//   octopus 116 noisy       9      1.45        22/24    25/30          23/24  14/19
-// (Step II with its rigidity pass and over-relaxed rounds; with neither, auto found 69/108
-// joints and 86/132 areas near one; with the pass alone, 83/108 and 95/134; now 82/108 and
-// 99/133.)
+//   human 111 clean         5      1.55         7/13    10/20          11/13   0/9
+//   human 112 noisy         5      1.65         8/13    10/19          12/13   5/11
+//   quadruped 113 clean     6      1.7         11/17    14/16          15/17   5/9
+//   quadruped 114 noisy     6      1.6         11/17    13/16          17/17   4/8
+//   octopus 115 clean       9      1.75        24/24    24/32          23/24   9/17
+//   octopus 116 noisy       9      1.3         22/24    24/31          22/24  14/20
+// (Step II with its rigidity pass; before it, auto found 69/108 joints and 86/132 areas near
+// one, against 83/108 and 95/134 now.)
 // Neither bar holds. At 1.2 the merge-errors of Step II's output mostly exceed the threshold,
 // so whole cones become few long non-rigid areas: every joint lies in one, and their centroids
 // lie far from any joint. theta_r = auto cuts more, shorter areas: more of them near a joint,

@@ -593,7 +593,7 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
         // Over-relaxation: the rounds converge linearly, each moving the surface about 0.9 times
         // as far as the one before, so a longer step gets further at the same cost. The last
         // round is not extrapolated: the result is an ARAP solution to its closest points.
-        if (round + 1 < refinement_rounds_)
+        if (relaxation_ != 1.0 && round + 1 < refinement_rounds_)
           refined = deformed + relaxation_ * (refined - deformed);
         deformed = std::move (refined);
       }

@@ -16,9 +16,10 @@
 namespace pcl {
 namespace kinematics {
 
-/** \brief Default over-relaxation of GeodesicAligner's closest-point rounds (1: plain rounds;
-  * figures in doc/alignment.md). */
-constexpr double kDefaultRefinementRelaxation = 1.8;
+/** \brief Default over-relaxation of GeodesicAligner's closest-point rounds: 1, plain rounds.
+  * 1.8 lowers Step II's correspondence error by 6-15%, but end to end its effect was mixed
+  * (doc/alignment.md, doc/kinematics.md). */
+constexpr double kDefaultRefinementRelaxation = 1.0;
 
 /** \brief Step II of Mukasa et al. (2014, section 5): time-coherent meshes per interval.
   *
@@ -67,11 +68,11 @@ constexpr double kDefaultRefinementRelaxation = 1.8;
   *   bone lengths best (doc/kinematics.md).
   *
   * Measured (tests/alignment, seeds not used for tuning): correspondence error after
-  * re-triangulation on 16-frame windows of 60-frame generated motions, mean 0.07-0.19% and
-  * median 0.06-0.13% of the bounding-box diagonal (human, quadruped, octopus); over whole
-  * 40-frame sweeps, mean 0.13-0.48% and median 0.10-0.37% (nearest coordinates alone: 2.0% and
-  * 1.1% on the human). Distance of the deformed reference to the target surface 0.05-0.07% at
-  * noise 0, about 0.34% at noise 0.005. Bodies with only two leaves (the snake) leave the
+  * re-triangulation on 16-frame windows of 60-frame generated motions, mean 0.09-0.27% and
+  * median 0.07-0.19% of the bounding-box diagonal (human, quadruped, octopus); over whole
+  * 40-frame sweeps, mean 0.16-0.58% and median 0.13-0.49% (nearest coordinates alone: 2.0% and
+  * 1.1% on the human). Distance of the deformed reference to the target surface 0.06-0.10% at
+  * noise 0, about 0.35% at noise 0.005. Bodies with only two leaves (the snake) leave the
   * rotation about the body's axis undetermined (mean error about 1%).
   *
   * An interval whose frames already share the reference's connectivity is passed through
@@ -215,7 +216,7 @@ public:
 
   /** \brief Over-relaxation of the closest-point rounds (default kDefaultRefinementRelaxation):
     * each round but the last moves the surface this many times as far as its ARAP iteration
-    * did (1: plain rounds). The rounds converge linearly, so the longer steps reach in 16 rounds
+    * did (1: plain rounds). The rounds converge linearly, so longer steps reach in 16 rounds
     * what plain ones reach in more (doc/alignment.md).
     * \throws KinematicsException unless in (0, 2).
     */
