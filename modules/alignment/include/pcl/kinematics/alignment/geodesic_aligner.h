@@ -56,8 +56,8 @@ constexpr double kDefaultRefinementRelaxation = 1.0;
   *   the target surface to the current result (SurfaceProjection::projectFrom, warm-started
   *   from the previous round), and ARAP runs again from it, its rotations warm-started from
   *   the last round's; many short rounds (16 of one iteration) do better than a few long ones
-  *   at the same cost, and each round but the last steps getRefinementRelaxation () times as far
-  *   as its ARAP iteration went (over-relaxation, beyond the paper);
+  *   at the same cost; with getRefinementRelaxation () above 1 (beyond the paper; 1 by default)
+  *   each round but the last steps that many times as far as its ARAP iteration went;
   * - a rigidity pass (getRigidityPasses ()): the interval is aligned again with the ARAP
   *   edges softened where the first alignment bent the surface (softenedBendScales ()), so
   *   that the reference bends at its joints rather than all along its limbs;
