@@ -145,19 +145,19 @@ SurfaceProjection::projectFrom (const Vertices& points, std::vector<int>& hints,
       u = tree_->nearest (points.row (i).data ());
     else
     {
-      // Greedy descent over the vertex graph towards p.
+      // Greedy descent over the vertex graph towards p (the nearest neighbour of each vertex
+      // reached, until none is nearer).
       double d = (mesh_.vertex (u) - p).squaredNorm ();
-      for (bool moved = true; moved;)
+      for (int from = -1; from != u;)
       {
-        moved = false;
-        for (int k = offsets[u]; k < offsets[u + 1]; ++k)
+        from = u;
+        for (int k = offsets[from]; k < offsets[from + 1]; ++k)
         {
           const double dk = (mesh_.vertex (neighbors[k]) - p).squaredNorm ();
           if (dk < d)
           {
             d = dk;
             u = neighbors[k];
-            moved = true;
           }
         }
       }
