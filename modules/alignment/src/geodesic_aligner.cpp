@@ -360,8 +360,9 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   for (int pass = 0;; ++pass)
   {
     result.warnings = warnings;
-    const Eigen::VectorXd bend = deformInterval (interval, result, done, coordinates, edge_scales);
-    if (pass == passes)
+    const bool final = pass == passes;
+    const Eigen::VectorXd bend = deformInterval (interval, result, done, coordinates, edge_scales, final);
+    if (final)
       break;
     edge_scales = softenedBendScales (bend);
   }
@@ -471,7 +472,7 @@ GeodesicAligner::intervalCoordinates (const Interval& interval, const AlignedInt
 Eigen::VectorXd
 GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done,
                                  const std::vector<GeodesicCoordinates>& coordinates,
-                                 const Eigen::VectorXd& edge_scales)
+                                 const Eigen::VectorXd& edge_scales, bool final)
 {
   const MeshSequence& sequence = *sequence_;
   const int size = interval.size ();
@@ -597,7 +598,8 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
           refined = deformed + relaxation_ * (refined - deformed);
         deformed = std::move (refined);
       }
-      result.residuals[t] = projection.meanDistance (deformed);
+      if (final)
+        result.residuals[t] = projection.meanDistance (deformed);
       addSquaredBends (reference.topology (), chain_arap.getRotations (), bends);
       positions[t] = std::move (deformed);
       frameDone ();
@@ -640,12 +642,15 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   if (heavy_rejection_frames.load () > 0)
     result.warnings.push_back (std::to_string (heavy_rejection_frames.load ()) +
                                " frames had more than half of their geodesic matches rejected");
-  std::vector<TriangleMesh> meshes;
-  meshes.reserve (static_cast<std::size_t> (size));
-  for (int t = 0; t < size; ++t)
-    meshes.push_back (reference.withVertices (std::move (positions[t])));
-  result.frames = MeshSequence (std::move (meshes));
-  result.deformed = true;
+  if (final)
+  {
+    std::vector<TriangleMesh> meshes;
+    meshes.reserve (static_cast<std::size_t> (size));
+    for (int t = 0; t < size; ++t)
+      meshes.push_back (reference.withVertices (std::move (positions[t])));
+    result.frames = MeshSequence (std::move (meshes));
+    result.deformed = true;
+  }
   const Eigen::VectorXd squared = (forward_bends + backward_bends) / std::max (size - 1, 1);
   return squared.cwiseSqrt ();
 }

@@ -336,10 +336,13 @@ private:
   intervalCoordinates (const Interval& interval, const AlignedInterval& result) const;
   /** Deforms the reference onto the interval's frames, matching by \a coordinates (from
     * intervalCoordinates (); empty: closest points alone), with the ARAP edge weights scaled
-    * by \a edge_scales (empty: unscaled); returns the RMS bend of every edge over the frames. */
+    * by \a edge_scales (empty: unscaled); returns the RMS bend of every edge over the frames.
+    * Only the \a final alignment stores its frames and their residuals in \a result: a
+    * rigidity pass reads nothing but the bends. */
   Eigen::VectorXd
   deformInterval (const Interval& interval, AlignedInterval& result, std::size_t& done,
-                  const std::vector<GeodesicCoordinates>& coordinates, const Eigen::VectorXd& edge_scales);
+                  const std::vector<GeodesicCoordinates>& coordinates, const Eigen::VectorXd& edge_scales,
+                  bool final);
 
   MeshSequence::ConstPtr sequence_;
   std::vector<Interval> intervals_;
