@@ -3,6 +3,7 @@
 #include <app_main.h>
 
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/io/bvh_io.h>
 #include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/io/skeleton_io.h>
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
@@ -231,7 +232,8 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
                                               {"split_areas", options.split_areas},
                                               {"split_joint_areas", options.split_joint_areas},
                                               {"fit_parts_to_input", options.fit_parts_to_input},
-                                              {"minimum_intervals", options.minimum_intervals}};
+                                              {"minimum_intervals", options.minimum_intervals},
+                                              {"frames_per_second", options.frames_per_second}};
   std::vector<std::vector<int>> labels;
   for (const IntervalSegmentation& segmentation : structure.segmentations)
     labels.push_back (segmentation.labels);
@@ -244,6 +246,8 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
   structure.skeleton.source = source;
   structure.measured.source = source;
   io::writeSkeleton ((std::filesystem::path (output_dir) / "measured_skeleton.json").string (), structure.measured);
+  io::writeBvh ((std::filesystem::path (output_dir) / "skeleton.bvh").string (), structure.skeleton,
+               {1.0 / options.frames_per_second});
   io::writeSkeleton ((std::filesystem::path (output_dir) / "skeleton.json").string (), structure.skeleton);
 }
 

@@ -414,7 +414,7 @@ resultFiles (const std::string& output)
 {
   namespace fs = std::filesystem;
   std::vector<fs::path> files{fs::path (output) / "report.json", fs::path (output) / "skeleton.json",
-                              fs::path (output) / "measured_skeleton.json"};
+                              fs::path (output) / "measured_skeleton.json", fs::path (output) / "skeleton.bvh"};
   const std::regex result_name ("(frame_[0-9]+|interval_[0-9]+)\\.ply");
   for (const char* folder : kResultFolders)
     if (fs::is_directory (fs::path (output) / folder))
@@ -516,6 +516,10 @@ main (int argc, char** argv)
       ->check (CLI::NonNegativeNumber)
       ->capture_default_str ();
   app.add_flag ("-q,--quiet", options.quiet, "No progress on stderr");
+  app.add_option ("--fps", options.cones.frames_per_second,
+                  "Frames per second of the capture, for the Frame Time of skeleton.bvh (the meshes carry no clock)")
+      ->check (CLI::Range (1e-6, 1e6))
+      ->capture_default_str ();
   // Tuning options show their defaults in --help, grouped by the stage they tune.
   const auto optionIn = [&app] (const std::string& group) {
     return [&app, group] (const std::string& name, auto& value, const std::string& help) {

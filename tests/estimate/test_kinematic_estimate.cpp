@@ -3,6 +3,7 @@
 #include "test_data.h"
 
 #include <pcl/kinematics/common/triangle_mesh.h>
+#include <pcl/kinematics/io/bvh_io.h>
 #include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/io/skeleton_io.h>
 #include <pcl/kinematics/io/text_file.h>
@@ -195,6 +196,10 @@ TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAre
   io::MeshAttributes attributes;
   io::loadMesh ((out / "labels" / "interval_00.ply").string (), &attributes);
   EXPECT_TRUE (std::all_of (attributes.labels.begin (), attributes.labels.end (), [] (int l) { return l >= 0; }));
+  // The same skeleton as an animation (tests/io/test_bvh_io.cpp checks its forward kinematics).
+  const std::string bvh = io::readTextFile ((out / "skeleton.bvh").string ());
+  EXPECT_EQ (bvh, io::formatBvh (estimate));
+  EXPECT_THAT (bvh, HasSubstr ("Frames: 24\nFrame Time: 0.03333333333\n"));
 }
 
 TEST_F (KinematicEstimate, StoppingBeforeTheSkeletonWritesNoSkeleton)
@@ -210,8 +215,9 @@ TEST_F (KinematicEstimate, AGivenConstraintWeightAlignsOnce)
 {
   const fs::path frames = makeFrames ();
   const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () +
-                             " --constraint-weight 0.05");
+                             " --constraint-weight 0.05 --fps 25");
   ASSERT_EQ (run.exit_code, 0) << run.err;
+  EXPECT_THAT (io::readTextFile ((dir_ / "out" / "skeleton.bvh").string ()), HasSubstr ("Frame Time: 0.04\n"));
   const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((dir_ / "out" / "report.json").string ()));
   EXPECT_DOUBLE_EQ (report["parameters"]["alignment"]["constraint_weight"].get<double> (), 0.05);
   EXPECT_FALSE (report["parameters"]["alignment"]["constraint_weight_automatic"].get<bool> ());
@@ -293,7 +299,7 @@ TEST_F (KinematicEstimate, BadOptionsAreRejected)
   for (const char* options : {"--mu sometimes", "--bins 1", "--threads -3", "--stop-after everything",
                               "--theta-r -1", "--theta-r often", "--split-areas maybe", "--constraint-weight 0",
                               "--constraint-weight nan", "--constraint-weight 0.05x", "--min-annulus-ratio 2",
-                              "--denoise-iterations -1", "--denoise-roughness 0",
+                              "--denoise-iterations -1", "--denoise-roughness 0", "--fps 0",
                               "--no-such-option"})
   {
     const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () + " " + options);
