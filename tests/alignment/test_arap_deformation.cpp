@@ -526,6 +526,26 @@ TEST (ArapDeformation, AWarmStartChangesNothingButTheStartingRotations)
     EXPECT_LT ((warm.getRotations ()[v] - once.getRotations ()[v]).cwiseAbs ().maxCoeff (), 1e-8) << "vertex " << v;
 }
 
+TEST (ArapDeformation, EnergyTrackingOffChangesNothingButTheEnergies)
+{
+  const BentCylinder c = bentCylinder (M_PI / 2.0);
+  ArapDeformation tracked;
+  tracked.setInputMesh (std::make_shared<TriangleMesh> (c.mesh));
+  tracked.setConstraintVertices (c.handles);
+  tracked.setConstraintWeight (100.0);
+  EXPECT_TRUE (tracked.getEnergyTracking ());
+  ArapDeformation untracked = tracked;
+  untracked.setEnergyTracking (false);
+  Vertices with, without;
+  tracked.deform (c.targets, with);
+  untracked.deform (c.targets, without);
+  EXPECT_EQ ((with - without).cwiseAbs ().maxCoeff (), 0.0);
+  EXPECT_EQ (tracked.getEnergyHistory ().size (), static_cast<std::size_t> (tracked.getIterations ()));
+  EXPECT_GT (tracked.getEnergy (), 0.0);
+  EXPECT_TRUE (untracked.getEnergyHistory ().empty ());
+  EXPECT_EQ (untracked.getEnergy (), 0.0);
+}
+
 TEST (ArapDeformation, SeparateComponentsFollowTheirOwnConstraints)
 {
   const TriangleMesh one = synthetic::makeIcosphere (1.0, 2);

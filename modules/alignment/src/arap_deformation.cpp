@@ -458,12 +458,12 @@ ArapDeformation::deform (const Vertices& targets, Vertices& output, const Vertic
   {
     // The local step also yields E(p^k, R^k) of the previous iteration for free.
     const double arap = fitRotations (positions, rotations_, left_vectors_, warm || iteration > 0);
-    if (iteration > 0)
+    if (iteration > 0 && energy_tracking_)
       energy_history_.push_back (arap + constraintEnergy (positions, targets));
     solveGlobalStep (fixed_rhs, positions, rhs, work);
   }
-  energy_history_.push_back (arapEnergy (positions, rotations_)
-                             + constraintEnergy (positions, targets));
+  if (energy_tracking_)
+    energy_history_.push_back (arapEnergy (positions, rotations_) + constraintEnergy (positions, targets));
   output = std::move (positions);
 }
 
@@ -488,7 +488,8 @@ ArapDeformation::fitRotations (const Vertices& positions, std::vector<Eigen::Mat
       const Eigen::Vector3d e = s.half_edges.row (k).transpose ();
       const Eigen::Vector3d deformed = (pi - positions.row (s.neighbors[k])).transpose ();
       covariance.noalias () += (w * e) * deformed.transpose ();
-      vertex_energy += w * (deformed - old_rotation * e).squaredNorm ();
+      if (energy_tracking_)
+        vertex_energy += w * (deformed - old_rotation * e).squaredNorm ();
     }
     energy += 0.5 * vertex_energy;
     // R_i = V_i U_i^T with the reflection fix (implicit in the signed SVD). Later iterations

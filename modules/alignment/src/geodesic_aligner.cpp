@@ -506,6 +506,7 @@ GeodesicAligner::deformInterval (const Interval& interval, AlignedInterval& resu
   arap.setConstraintWeight (constraint_weight_);
   arap.setIterations (arap_iterations_);
   arap.setEdgeWeightScales (edge_scales);
+  arap.setEnergyTracking (false);
   arap.factorize ();
 
   double edge_sum = 0.0;

@@ -162,6 +162,18 @@ public:
   bool
   getWarmStart () const { return warm_start_; }
 
+  /** \brief Whether deform() records the energy of each iteration (getEnergyHistory (),
+    * getEnergy (); default true). A deformation whose caller reads no energy, such as
+    * GeodesicAligner's closest-point rounds, saves a pass over the half-edges per call and a
+    * product per half-edge in every local step; the positions are the same.
+    */
+  void
+  setEnergyTracking (bool tracking) { energy_tracking_ = tracking; }
+
+  /** \brief Whether deform() records the energies (default true). */
+  bool
+  getEnergyTracking () const { return energy_tracking_; }
+
   /** \brief Sets the edge weighting (default EdgeWeighting::Cotangent). Invalidates the
     * factorisation.
     */
@@ -226,7 +238,7 @@ public:
   deform (const Vertices& targets, Vertices& output, const Vertices& guess);
 
   /** \brief E(p', R) after each iteration of the last deform() call (getIterations()
-    * entries, non-increasing up to rounding).
+    * entries, non-increasing up to rounding; none with getEnergyTracking () off).
     */
   const std::vector<double>&
   getEnergyHistory () const { return energy_history_; }
@@ -265,7 +277,7 @@ private:
   void
   checkTargets (const Vertices& targets) const;
   /** Local step: fits \a rotations to \a positions and returns the ARAP part of
-    * E(positions, R) for the rotations held before the call. With \a refine, Newton steps
+    * E(positions, R) for the rotations held before the call (0 with energy tracking off). With \a refine, Newton steps
     * from the held rotations come first; the signed SVD (Jacobi sweeps started from
     * \a left_vectors, which are updated) does the rest.
     */
@@ -286,6 +298,7 @@ private:
   double constraint_weight_ = 1.0;
   int iterations_ = 10;
   bool warm_start_ = false;
+  bool energy_tracking_ = true;
   EdgeWeighting weighting_ = EdgeWeighting::Cotangent;
   Eigen::VectorXd edge_scales_;
   int factorization_count_ = 0;
