@@ -95,6 +95,30 @@ TEST (JointTree, RecoversAGeneratedBodysTreeFromAllPairsOfNeighbours)
   }
 }
 
+TEST (JointTree, ATipWithTwoCandidateBonesHangsFromTheSteadierOne)
+{
+  // Joints 0 (root), 1 and 2, and tip 3, which keeps its distance to 0 exactly and to 2 almost
+  // (as a hand touching the body in one interval gathers a second leaf bone). A plain minimum
+  // spanning tree links 0 - 3 - 2 through the tip; with the tip flagged, the joints are spanned
+  // first (0 - 1 - 2) and the tip hangs from joint 0.
+  JointTracks tracks;
+  for (int f = 0; f < 10; ++f)
+  {
+    const double s = f % 2 == 0 ? 1.0 : -1.0;
+    tracks.push_back ({Eigen::Vector3d (0, 0, 0), Eigen::Vector3d (0, 0.5 + 0.1 * s, 0),
+                       Eigen::Vector3d (1, 0.2 + 0.01 * s, 0), Eigen::Vector3d (1, 0, 0)});
+  }
+  const std::vector<std::pair<int, int>> candidates{{0, 1}, {1, 2}, {0, 3}, {2, 3}};
+  const std::vector<int> plain = spanningTreeByLengthVariation (4, candidates, tracks, 0);
+  EXPECT_EQ (plain, (std::vector<int>{-1, 2, 3, 0}));
+  const std::vector<int> with_tip = spanningTreeByLengthVariation (4, candidates, tracks, 0, {false, false, false, true});
+  EXPECT_EQ (with_tip, (std::vector<int>{-1, 0, 1, 0}));
+  // A tip whose only candidate is another tip still joins the tree.
+  const std::vector<int> chained = spanningTreeByLengthVariation (4, {{0, 1}, {1, 2}, {2, 3}}, tracks, 0, {false, false, true, true});
+  EXPECT_EQ (chained, (std::vector<int>{-1, 0, 1, 2}));
+  EXPECT_THROW (spanningTreeByLengthVariation (4, candidates, tracks, 0, {false, true}), KinematicsException);
+}
+
 TEST (JointTree, ACutOffJointIsReported)
 {
   JointTracks tracks (3, std::vector<Skeleton::Position> (3, Eigen::Vector3d::Zero ()));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 namespace pcl {
 namespace kinematics {
@@ -71,8 +72,11 @@ coincidentJoints (const JointTracks& tracks, double radius)
 
 std::vector<int>
 spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int, int>>& candidates,
-                               const JointTracks& tracks, int root)
+                               const JointTracks& tracks, int root, const std::vector<bool>& is_tip)
 {
+  if (!is_tip.empty () && static_cast<int> (is_tip.size ()) != joint_count)
+    throw KinematicsException ("spanningTreeByLengthVariation: " + std::to_string (is_tip.size ()) + " tip flags for "
+                               + std::to_string (joint_count) + " joints");
   if (root < 0 || root >= joint_count)
     throw KinematicsException ("root joint " + std::to_string (root) + " is out of range for " +
                                std::to_string (joint_count) + " joints");
@@ -93,17 +97,25 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
     edges.push_back ({lengthVariation (tracks, a, b), a, b});
   }
   // Kruskal; ties broken by the joint indices so that the tree does not depend on input order.
-  std::sort (edges.begin (), edges.end (), [] (const Weighted& x, const Weighted& y) {
-    return std::tie (x.weight, x.a, x.b) < std::tie (y.weight, y.a, y.b);
+  // The bones between joints that are not tips come first; then each tip takes its steadiest
+  // bone to one of them; last, whatever still joins two parts (a tip with tip candidates only).
+  const auto tip = [&is_tip] (int j) { return !is_tip.empty () && is_tip[j]; };
+  const auto phase = [&tip] (const Weighted& e) { return tip (e.a) || tip (e.b) ? (tip (e.a) && tip (e.b) ? 2 : 1) : 0; };
+  std::sort (edges.begin (), edges.end (), [&phase] (const Weighted& x, const Weighted& y) {
+    return std::make_tuple (phase (x), x.weight, x.a, x.b) < std::make_tuple (phase (y), y.weight, y.a, y.b);
   });
   DisjointSets sets (joint_count);
   std::vector<std::vector<int>> adjacent (joint_count);
   for (const Weighted& edge : edges)
-    if (sets.unite (edge.a, edge.b))
+  {
+    // A tip that already hangs from the tree takes no second bone.
+    const bool hung = phase (edge) == 1 && !adjacent[tip (edge.a) ? edge.a : edge.b].empty ();
+    if (!hung && sets.unite (edge.a, edge.b))
     {
       adjacent[edge.a].push_back (edge.b);
       adjacent[edge.b].push_back (edge.a);
     }
+  }
   // Orient the tree away from the root.
   std::vector<int> parent (joint_count, -2);
   parent[root] = -1;

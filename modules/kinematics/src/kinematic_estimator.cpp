@@ -652,10 +652,11 @@ dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vect
   return true;
 }
 
-/** Where the candidate bones leave the joints in several groups (a body part whose joints no
-  * rigid area links to the rest), the nearest pair of joints of two groups is linked, until one
-  * group is left, so that the minimum spanning tree spans every joint. Tips are never linked
-  * this way: a tip hangs from its own limb. */
+/** Where the candidate bones leave the joints that are not tips in several groups (a body part
+  * whose joints no rigid area links to the rest; a tip joins no groups, since the tree hangs it
+  * from one joint only), the nearest pair of joints of two groups is linked, until one group is
+  * left, so that the minimum spanning tree spans every joint. Tips are never linked this way:
+  * a tip hangs from its own limb. */
 void
 bridgeGroups (const JointTracks& tracks, const std::vector<bool>& is_tip,
               std::vector<std::pair<int, int>>& bones)
@@ -665,7 +666,8 @@ bridgeGroups (const JointTracks& tracks, const std::vector<bool>& is_tip,
   {
     DisjointSets groups (count);
     for (const auto& [a, b] : bones)
-      groups.unite (a, b);
+      if (!is_tip[a] && !is_tip[b])
+        groups.unite (a, b);
     double best = std::numeric_limits<double>::infinity ();
     std::pair<int, int> bridge{-1, -1};
     for (int a = 0; a < count; ++a)
@@ -904,7 +906,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     for (int f = 0; f < interval->frames.size (); ++f)
       surface_centroids.push_back (interval->frames[f].vertices ().colwise ().mean ().transpose ());
   const int root = chooseRoot (tracks, structure.is_tip, surface_centroids);
-  std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root);
+  std::vector<int> parent = spanningTreeByLengthVariation (joint_count, candidates, tracks, root, structure.is_tip);
 
   // Beyond the paper: a bone shorter than Step III can resolve joins one joint measured twice.
   // United first, so that the straight-joint test reads each joint once.

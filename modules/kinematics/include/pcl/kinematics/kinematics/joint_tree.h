@@ -46,13 +46,18 @@ coincidentJoints (const JointTracks& tracks, double radius);
   * \param[in] candidates candidate bones as joint pairs
   * \param[in] tracks joint positions per frame
   * \param[in] root the joint that becomes the root
+  * \param[in] is_tip per joint, whether it is the tip of a limb (empty: none is). A tip ends
+  *            its limb, as section 6.3.1's leaf bones make it: the tree spans the other joints
+  *            first, then hangs each tip from its steadiest candidate to one of them. Across
+  *            intervals a tip gathers several candidates (during a contact its leaf bone may
+  *            reach the part it touches), and a plain spanning tree could pass through it.
   * \return parent of every joint in the tree (-1 for the root)
   * \throws KinematicsException when the candidates do not connect every joint, naming one
   *         that is cut off, or an index is out of range.
   */
 std::vector<int>
 spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int, int>>& candidates,
-                               const JointTracks& tracks, int root);
+                               const JointTracks& tracks, int root, const std::vector<bool>& is_tip = {});
 
 /** \brief The range of the angle at joint \a j between its bones to \a a and \a b over the
   * frames where all three are known: the (1 - \a trim) minus the \a trim quantile, in degrees
