@@ -114,9 +114,15 @@ describeSequence (const MeshSequence& sequence, apps::RunReport& report)
     const MeshTopology& topology = mesh.topology ();
     const MeshDiagnostics& diagnostics = topology.diagnostics ();
     const std::string where = "frame " + std::to_string (f) + " (" + sequence.source (f) + "): ";
-    if (topology.componentCount () > 1)
-      report.warn (where + std::to_string (topology.componentCount ()) +
-                   " connected components; mu is computed per component");
+    // A vertex that no triangle uses is a component of its own, but not a surface.
+    const int surfaces = topology.componentCount () - diagnostics.unreferenced_vertices;
+    if (surfaces > 1)
+      report.warn (where + std::to_string (surfaces) + " connected surfaces; mu is computed per surface");
+    if (diagnostics.unreferenced_vertices == 1)
+      report.warn (where + "1 vertex belongs to no triangle (it is no part of any surface)");
+    else if (diagnostics.unreferenced_vertices > 1)
+      report.warn (where + std::to_string (diagnostics.unreferenced_vertices) +
+                   " vertices belong to no triangle (they are no part of any surface)");
     if (diagnostics.non_manifold_edges > 0)
       report.warn (where + std::to_string (diagnostics.non_manifold_edges) + " non-manifold edges");
     if (!diagnostics.degenerate_faces.empty () || !diagnostics.duplicate_faces.empty ())

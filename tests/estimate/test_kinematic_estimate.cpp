@@ -90,6 +90,36 @@ TEST_F (KinematicEstimate, WritesAReportWhoseIntervalsCoverTheSequence)
   EXPECT_TRUE (report["timings"].contains ("topology"));
 }
 
+TEST_F (KinematicEstimate, StrayVerticesAndSurfacesAreReportedPerFrame)
+{
+  // Frame 3 gets two vertices that no triangle uses and a small tetrahedron beside the body.
+  const fs::path frames = makeFrames ();
+  const fs::path file = frames / "frame_0003.ply";
+  const TriangleMesh mesh = io::loadMesh (file.string ());
+  const int n = mesh.vertexCount ();
+  Vertices vertices (n + 6, 3);
+  vertices.topRows (n) = mesh.vertices ();
+  const Eigen::RowVector3d beside = mesh.vertices ().colwise ().maxCoeff () + Eigen::RowVector3d::Constant (0.5);
+  vertices.bottomRows (6) << beside, beside + Eigen::RowVector3d (0.1, 0, 0), beside + Eigen::RowVector3d (0, 0.1, 0),
+      beside + Eigen::RowVector3d (0, 0, 0.1), beside + Eigen::RowVector3d (1, 1, 1), beside + Eigen::RowVector3d (2, 1, 1);
+  Faces faces (mesh.faceCount () + 4, 3);
+  faces.topRows (mesh.faceCount ()) = mesh.faces ();
+  faces.bottomRows (4) << n, n + 2, n + 1, n, n + 1, n + 3, n, n + 3, n + 2, n + 1, n + 2, n + 3;
+  io::saveMesh (file.string (), TriangleMesh (vertices, faces));
+  const auto run = estimate ("--input " + frames.string () + " --output " + (dir_ / "out").string () +
+                             " --stop-after topology");
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((dir_ / "out" / "report.json").string ()));
+  std::vector<std::string> frame_3;
+  for (const auto& warning : report["warnings"])
+    if (warning.get<std::string> ().rfind ("frame 3 ", 0) == 0)
+      frame_3.push_back (warning.get<std::string> ());
+  ASSERT_EQ (frame_3.size (), 2u) << report["warnings"].dump ();
+  EXPECT_THAT (frame_3[0], HasSubstr ("frame_0003.ply"));
+  EXPECT_THAT (frame_3[0], HasSubstr ("2 connected surfaces"));
+  EXPECT_THAT (frame_3[1], HasSubstr ("2 vertices belong to no triangle"));
+}
+
 // Noise along the normals (a depth camera's) is measured and smoothed before Step I; clean
 // frames are measured clean and left as they are.
 TEST_F (KinematicEstimate, NoisyFramesAreSmoothedBeforeStepIAndCleanOnesAreNot)
