@@ -4,6 +4,7 @@
 
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/io/bvh_io.h>
+#include <pcl/kinematics/io/gltf_io.h>
 #include <pcl/kinematics/io/mesh_io.h>
 #include <pcl/kinematics/io/skeleton_io.h>
 #include <pcl/kinematics/kinematics/kinematic_estimator.h>
@@ -219,6 +220,21 @@ estimateStructure (const std::vector<AlignedInterval>& aligned, const Kinematics
   return structure;
 }
 
+namespace {
+
+/** The body's surface in input frame \a frame: the input mesh, or Step II's frame where the
+  * interval kept no input. */
+const TriangleMesh&
+restSurface (const std::vector<AlignedInterval>& aligned, int frame)
+{
+  for (const AlignedInterval& interval : aligned)
+    if (interval.interval.contains (frame))
+      return interval.input ? (*interval.input)[frame] : interval.frames[frame - interval.interval.begin];
+  throw KinematicsException ("no interval holds frame " + std::to_string (frame), {}, frame);
+}
+
+}  // namespace
+
 void
 writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStructure structure,
                     const KinematicsStageOptions& options, const std::string& source, const std::string& output_dir,
@@ -248,6 +264,8 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
   io::writeSkeleton ((std::filesystem::path (output_dir) / "measured_skeleton.json").string (), structure.measured);
   io::writeBvh ((std::filesystem::path (output_dir) / "skeleton.bvh").string (), structure.skeleton,
                {1.0 / options.frames_per_second});
+  io::writeGltf ((std::filesystem::path (output_dir) / "rig.gltf").string (), structure.skeleton,
+                 restSurface (aligned, io::rigRestFrame (structure.skeleton)), {1.0 / options.frames_per_second});
   io::writeSkeleton ((std::filesystem::path (output_dir) / "skeleton.json").string (), structure.skeleton);
 }
 

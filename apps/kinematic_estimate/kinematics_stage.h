@@ -57,7 +57,7 @@ struct KinematicsStageOptions
   bool fit_parts_to_input = true;
   /** \brief Joints measured in fewer intervals than this are dropped (capped at the count). */
   int minimum_intervals = KinematicEstimator::kDefaultMinimumIntervalsSeen;
-  /** \brief Frames per second of the capture: skeleton.bvh's frame time is its inverse. */
+  /** \brief Frames per second of the capture: the frame time of skeleton.bvh and rig.gltf is its inverse. */
   double frames_per_second = 30.0;
 };
 
@@ -87,7 +87,7 @@ estimateStructure (const std::vector<AlignedInterval>& aligned, const Kinematics
   * showing the areas of the cones and cylinders (every vertex labelled); report.json gains the
   * "segmentation" and "skeleton" sections, and the structure is written, last, to
   * DIR/skeleton.json (and the unfixed joints to DIR/measured_skeleton.json, the animation to
-  * DIR/skeleton.bvh) with \a source as its source.
+  * DIR/skeleton.bvh, the surface skinned to it to DIR/rig.gltf) with \a source as its source.
   */
 void
 writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStructure structure,

@@ -420,7 +420,8 @@ resultFiles (const std::string& output)
 {
   namespace fs = std::filesystem;
   std::vector<fs::path> files{fs::path (output) / "report.json", fs::path (output) / "skeleton.json",
-                              fs::path (output) / "measured_skeleton.json", fs::path (output) / "skeleton.bvh"};
+                              fs::path (output) / "measured_skeleton.json", fs::path (output) / "skeleton.bvh",
+                              fs::path (output) / "rig.gltf"};
   const std::regex result_name ("(frame_[0-9]+|interval_[0-9]+)\\.ply");
   for (const char* folder : kResultFolders)
     if (fs::is_directory (fs::path (output) / folder))
@@ -523,7 +524,7 @@ main (int argc, char** argv)
       ->capture_default_str ();
   app.add_flag ("-q,--quiet", options.quiet, "No progress on stderr");
   app.add_option ("--fps", options.cones.frames_per_second,
-                  "Frames per second of the capture, for the Frame Time of skeleton.bvh (the meshes carry no clock)")
+                  "Frames per second of the capture, for the animations of skeleton.bvh and rig.gltf (the meshes carry no clock)")
       ->check (CLI::Range (1e-6, 1e6))
       ->capture_default_str ();
   // Tuning options show their defaults in --help, grouped by the stage they tune.

@@ -8,7 +8,9 @@ pcl_kinematics_add_module(io
     src/mesh_io.cpp
     src/sequence_io.cpp
     src/skeleton_io.cpp
+    src/skeleton_animation.cpp
     src/bvh_io.cpp
+    src/gltf_io.cpp
     src/rig_io.cpp
     src/pcl_conversions.cpp
     src/text_file.cpp

@@ -230,6 +230,13 @@ TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAre
   const std::string bvh = io::readTextFile ((out / "skeleton.bvh").string ());
   EXPECT_EQ (bvh, io::formatBvh (estimate));
   EXPECT_THAT (bvh, HasSubstr ("Frames: 24\nFrame Time: 0.03333333333\n"));
+  // And with the input's surface skinned to it (tests/io/test_gltf_io.cpp poses it).
+  const nlohmann::json rig = nlohmann::json::parse (io::readTextFile ((out / "rig.gltf").string ()));
+  EXPECT_EQ (rig["asset"]["version"], "2.0");
+  const TriangleMesh first = io::loadMesh ((frames / "frame_0000.ply").string ());
+  const nlohmann::json& position = rig["accessors"][rig["meshes"][0]["primitives"][0]["attributes"]["POSITION"].get<int> ()];
+  EXPECT_EQ (position["count"].get<int> (), first.vertexCount ());
+  EXPECT_EQ (rig["animations"][0]["channels"].size (), rig["nodes"].size ());  // every joint and the root's position
 }
 
 TEST_F (KinematicEstimate, StoppingBeforeTheSkeletonWritesNoSkeleton)

@@ -5,6 +5,7 @@ pcl_kinematics_add_test(io
     test_sequence_io.cpp
     test_skeleton_io.cpp
     test_bvh_io.cpp
+    test_gltf_io.cpp
     test_rig_io.cpp
     test_kinematic_rig.cpp
     test_pcl_conversions.cpp

@@ -318,12 +318,18 @@ TEST (BvhExport, UnknownPositionsKeepTheNeighbouringFrame)
   const ForwardKinematics fk = forwardKinematics (bvh);
   // The rest pose (frame 1) gives every offset; j2 is the End Site of j1.
   EXPECT_NEAR ((bvh.nodes[2].end_site - (*s.positions[1][2] - *s.positions[1][1])).norm (), 0.0, 1e-9);
-  // Known joints stay exact; the bone to j2 keeps frame 1's turn in frame 0 and frame 3's in 4.
+  // Known joints stay exact; the bone to j2 keeps its turn against the bone before it (j0 -
+  // j1) from frame 1 in frame 0 and from frame 3 in frame 4.
   EXPECT_LT (largestJointError (s, bvh), 1e-7);
-  const auto bone = [&] (int f) { return fk.end_sites[f][0] - fk.origins[f][2]; };
-  const auto world = [&] (int f) { return *s.positions[f][2] - *s.positions[f][1]; };
-  EXPECT_NEAR ((bone (0) - world (1)).norm (), 0.0, 1e-7);
-  EXPECT_NEAR ((bone (4) - world (3)).norm (), 0.0, 1e-7);
+  const auto bend = [] (const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    return std::acos (std::clamp ((b - a).normalized ().dot ((c - b).normalized ()), -1.0, 1.0));
+  };
+  const auto known = [&] (int f) { return bend (*s.positions[f][0], *s.positions[f][1], *s.positions[f][2]); };
+  const auto written = [&] (int f) { return bend (fk.origins[f][0], fk.origins[f][2], fk.end_sites[f][0]); };
+  EXPECT_GT (std::abs (known (1) - known (0 + 2)), 0.1) << "the test needs a bend that changes";
+  EXPECT_NEAR (written (0), known (1), 1e-7);
+  EXPECT_NEAR (written (4), known (3), 1e-7);
+  EXPECT_NEAR ((fk.end_sites[0][0] - fk.origins[0][2]).norm (), (*s.positions[1][2] - *s.positions[1][1]).norm (), 1e-7);
 }
 
 TEST (BvhExport, RejectsWhatItCannotWrite)
