@@ -28,12 +28,14 @@ struct BvhOptions
   * every frame, to the precision printed, when the bone lengths are fixed (Step III's
   * skeleton.json). Tips (joints without children) are the End Sites of their bones. The root
   * carries the position channels (root OFFSET 0, the positions absolute), every joint the
-  * rotation channels `Zrotation Xrotation Yrotation` in degrees. Each bone's rotation is the
-  * least rotation from its direction in the previous frame, so its twist, which joint positions
-  * cannot tell, stays what the rest pose gives it, and the angles are unwrapped over the frames
-  * so that the animation curves are continuous. A bone with an end unknown in a frame keeps its
-  * rotation from the neighbouring frame nearer the rest pose, and an unknown root its last
-  * known position (the rest pose's before the first).
+  * rotation channels `Zrotation Xrotation Yrotation` in degrees. A joint of one bone turns it by
+  * the least rotation from its rest direction, both seen from the parent, so that the bone's
+  * twist, which joint positions cannot tell, follows the body's; a joint of several bones (the
+  * root, a chest) turns by the rotation that best turns them all (its zero-length joints then
+  * turn each bone the rest of the way). The angles are unwrapped over the frames so that the
+  * animation curves are continuous. A bone with an end unknown in a frame keeps its rotation
+  * relative to its parent from the neighbouring frame nearer the rest pose, and an unknown
+  * root its last known position (the rest pose's before the first).
   * \throws KinematicsException when the skeleton is invalid (Skeleton::validate ()), has no
   *         frame with every joint known, or \a options.frame_time is not positive.
   */
