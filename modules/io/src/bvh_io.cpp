@@ -90,18 +90,7 @@ appendHierarchy (std::string& out, const std::vector<RigJoint>& nodes, int n, in
 std::string
 formatBvh (const Skeleton& skeleton, const BvhOptions& options)
 {
-  if (!(options.frame_time > 0.0) || !std::isfinite (options.frame_time))
-    throw KinematicsException ("BVH: the frame time must be a positive number of seconds, not "
-                               + std::to_string (options.frame_time));
-  SkeletonAnimation animation;
-  try
-  {
-    animation = animateSkeleton (skeleton);
-  }
-  catch (const KinematicsException& e)
-  {
-    throw KinematicsException (std::string ("BVH: ") + e.what ());
-  }
+  const SkeletonAnimation animation = animateForExport (skeleton, options.frame_time, "BVH");
   const std::vector<RigJoint>& joints = animation.joints;
   std::string out = "HIERARCHY\n";
   appendHierarchy (out, joints, 0, 0);

@@ -166,22 +166,11 @@ quaternionXyzw (const Eigen::Matrix3d& rotation)
 std::string
 formatGltf (const Skeleton& skeleton, const TriangleMesh& surface, const GltfOptions& options)
 {
-  if (!(options.frame_time > 0.0) || !std::isfinite (options.frame_time))
-    throw KinematicsException ("glTF: the frame time must be a positive number of seconds, not "
-                               + std::to_string (options.frame_time));
   if (options.bones_per_vertex < 1 || options.bones_per_vertex > 4)
     throw KinematicsException ("glTF: 1 to 4 bones per vertex, not " + std::to_string (options.bones_per_vertex));
   if (surface.vertexCount () == 0 || surface.faceCount () == 0)
     throw KinematicsException ("glTF: the surface to skin is empty");
-  SkeletonAnimation animation;
-  try
-  {
-    animation = animateSkeleton (skeleton);
-  }
-  catch (const KinematicsException& e)
-  {
-    throw KinematicsException (std::string ("glTF: ") + e.what ());
-  }
+  const SkeletonAnimation animation = animateForExport (skeleton, options.frame_time, "glTF");
   if (animation.joints.size () > 65535)
     throw KinematicsException ("glTF: more joints than JOINTS_0 can index");
   const std::vector<Skeleton::Position>& rest = skeleton.positions[animation.rest_frame];

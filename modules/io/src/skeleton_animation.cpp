@@ -7,8 +7,8 @@
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 
+#include <cmath>
 #include <optional>
-
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,7 +18,7 @@ namespace kinematics {
 namespace io {
 namespace {
 
-/** BVH names are single tokens. */
+/** Rig joint names are single tokens (BVH's grammar wants them so). */
 std::string
 tokenName (const std::string& name, int joint)
 {
@@ -190,16 +190,15 @@ rigRestFrame (const Skeleton& skeleton)
 SkeletonAnimation
 animateSkeleton (const Skeleton& skeleton)
 {
-  skeleton.validate ();
   if (skeleton.jointCount () == 0 || skeleton.frameCount () == 0)
     throw KinematicsException ("the skeleton has no joints or no frames");
   SkeletonAnimation animation;
-  animation.rest_frame = rigRestFrame (skeleton);
+  animation.rest_frame = rigRestFrame (skeleton);  // validates the skeleton
   const std::vector<Skeleton::Position>& rest = skeleton.positions[animation.rest_frame];
   animation.joints = HierarchyBuilder (skeleton, animation.rest_frame).build ();
 
-  // Rotations outward in time from the rest frame (the identity there), then each joint's
-  // rotation relative to the rest pose.
+  // Rotations outward in time from the rest frame (the identity there), so that a joint whose
+  // bone is unknown in a frame can keep the rotation of the frame nearer the rest.
   const int frames = skeleton.frameCount ();
   const int rest_frame = animation.rest_frame;
   const std::size_t count = animation.joints.size ();
@@ -211,20 +210,29 @@ animateSkeleton (const Skeleton& skeleton)
     animation.local[f] = localRotations (skeleton, animation.joints, f, animation.local[f + 1], rest);
   const int root = skeleton.root ();
   Eigen::Vector3d root_position = *rest[root];
-  animation.world.resize (static_cast<std::size_t> (frames));
   for (int f = 0; f < frames; ++f)
   {
-    for (std::size_t n = 0; n < count; ++n)
-    {
-      const int parent = animation.joints[n].parent;
-      animation.world[f].push_back (parent >= 0 ? animation.world[f][parent] * animation.local[f][n]
-                                                : animation.local[f][n]);
-    }
     if (skeleton.positions[f][root])
       root_position = *skeleton.positions[f][root];
     animation.root_position.push_back (root_position);
   }
   return animation;
+}
+
+SkeletonAnimation
+animateForExport (const Skeleton& skeleton, double frame_time, const std::string& format)
+{
+  if (!(frame_time > 0.0) || !std::isfinite (frame_time))
+    throw KinematicsException (format + ": the frame time must be a positive number of seconds, not "
+                               + std::to_string (frame_time));
+  try
+  {
+    return animateSkeleton (skeleton);
+  }
+  catch (const KinematicsException& e)
+  {
+    throw KinematicsException (format + ": " + e.what ());
+  }
 }
 
 }  // namespace io

@@ -43,8 +43,6 @@ struct SkeletonAnimation
   int rest_frame = 0;
   /** local[f][n]: joint n's rotation relative to its parent in frame f. */
   std::vector<std::vector<Eigen::Matrix3d>> local;
-  /** world[f][n]: joint n's rotation relative to the rest pose in frame f. */
-  std::vector<std::vector<Eigen::Matrix3d>> world;
   /** root_position[f]: where the root is in frame f (its last known position where unknown). */
   std::vector<Eigen::Vector3d> root_position;
 };
@@ -55,6 +53,12 @@ struct SkeletonAnimation
   */
 SkeletonAnimation
 animateSkeleton (const Skeleton& skeleton);
+
+/** animateSkeleton () for a writer of \a format ("BVH", "glTF"), which also checks its
+  * \a frame_time; every error names the format.
+  */
+SkeletonAnimation
+animateForExport (const Skeleton& skeleton, double frame_time, const std::string& format);
 
 }  // namespace io
 }  // namespace kinematics
