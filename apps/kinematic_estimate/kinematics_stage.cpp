@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 
 namespace pcl {
 namespace kinematics {
@@ -262,10 +263,25 @@ writeSkeletonStage (const std::vector<AlignedInterval>& aligned, KinematicStruct
   structure.skeleton.source = source;
   structure.measured.source = source;
   io::writeSkeleton ((std::filesystem::path (output_dir) / "measured_skeleton.json").string (), structure.measured);
-  io::writeBvh ((std::filesystem::path (output_dir) / "skeleton.bvh").string (), structure.skeleton,
-               {1.0 / options.frames_per_second});
-  io::writeGltf ((std::filesystem::path (output_dir) / "rig.gltf").string (), structure.skeleton,
-                 restSurface (aligned, io::rigRestFrame (structure.skeleton)), {1.0 / options.frames_per_second});
+  // The rigs are extras: a skeleton they cannot animate (no frame with every joint known) is
+  // still the result, so their failure is a warning, not the run's.
+  const double frame_time = 1.0 / options.frames_per_second;
+  const auto writeRig = [&report] (const std::string& file, const std::function<void ()>& write) {
+    try
+    {
+      write ();
+    }
+    catch (const KinematicsException& e)
+    {
+      report.warn (file + " not written: " + e.what ());
+    }
+  };
+  const std::filesystem::path folder (output_dir);
+  writeRig ("skeleton.bvh", [&] { io::writeBvh ((folder / "skeleton.bvh").string (), structure.skeleton, {frame_time}); });
+  writeRig ("rig.gltf", [&] {
+    io::writeGltf ((folder / "rig.gltf").string (), structure.skeleton,
+                   restSurface (aligned, io::rigRestFrame (structure.skeleton)), {frame_time});
+  });
   io::writeSkeleton ((std::filesystem::path (output_dir) / "skeleton.json").string (), structure.skeleton);
 }
 
