@@ -246,6 +246,25 @@ TEST (GltfExport, RejectsWhatItCannotWrite)
   EXPECT_THROW (io::writeGltf ("/nonexistent-folder/rig.gltf", skeleton, rest), KinematicsException);
 }
 
+TEST (GltfExport, ASkeletonOfOneJointCarriesTheWholeSurface)
+{
+  Skeleton one;
+  one.joints = {{0, "only", -1}};
+  for (int f = 0; f < 3; ++f)
+    one.positions.push_back ({Eigen::Vector3d (0.1 * f, 0.0, 0.0)});
+  synthetic::ArticulatedBodyGenerator generator;
+  generator.setPreset ("snake");
+  generator.setFrameCount (1);
+  generator.setResolution (60);
+  synthetic::SyntheticSequence sequence;
+  generator.generate (sequence);
+  const TriangleMesh& surface = sequence.frames[0];
+  const DecodedGltf gltf = decode (io::formatGltf (one, surface));
+  const std::vector<Eigen::Vector3d> posed = posedSurface (gltf, 2);
+  for (int v = 0; v < surface.vertexCount (); ++v)
+    EXPECT_LT ((posed[v] - surface.vertex (v) - Eigen::Vector3d (0.2, 0.0, 0.0)).norm (), 1e-5) << "vertex " << v;
+}
+
 }  // namespace
 }  // namespace kinematics
 }  // namespace pcl

@@ -137,6 +137,8 @@ skinningWeights (const SkeletonAnimation& animation, const std::vector<Skeleton:
       const RigJoint& bone = animation.joints[n];
       nearest.emplace_back (distanceToSegment (surface.vertex (v), *rest[bone.joint], *rest[bone.child]), n);
     }
+    if (nearest.empty ())  // a skeleton of one joint and no bone: the surface follows that joint
+      nearest.emplace_back (0.0, 0);
     const std::size_t kept = std::min (nearest.size (), static_cast<std::size_t> (count));
     std::partial_sort (nearest.begin (), nearest.begin () + kept, nearest.end ());
     std::array<double, 4> w{0.0, 0.0, 0.0, 0.0};
@@ -149,7 +151,7 @@ skinningWeights (const SkeletonAnimation& animation, const std::vector<Skeleton:
     for (std::size_t k = 0; k < 4; ++k)
     {
       joints.push_back (static_cast<std::uint16_t> (k < kept ? nearest[k].second : 0));
-      weights.push_back (static_cast<float> (k < kept ? w[k] / sum : 0.0));
+      weights.push_back (static_cast<float> (w[k] / sum));
     }
   }
 }
