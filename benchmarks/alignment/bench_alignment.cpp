@@ -13,7 +13,7 @@
 #include <pcl/kinematics/alignment/geodesic_aligner.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/alignment/geodesic_correspondence.h>
-#include <pcl/kinematics/alignment/rotation_fit.h>
+#include <pcl/kinematics/common/rotation_fit.h>
 #include <pcl/kinematics/synthetic/primitives.h>
 
 #include <benchmark/benchmark.h>

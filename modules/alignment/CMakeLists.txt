@@ -15,7 +15,6 @@ endif()
 # detection and tracking, closest points on a surface, and the GeodesicAligner on top of them.
 pcl_kinematics_add_module(alignment
   SOURCES
-    src/rotation_fit.cpp
     src/arap_deformation.cpp
     src/geodesic_correspondence.cpp
     src/leaf_detection.cpp

@@ -6,4 +6,5 @@ pcl_kinematics_add_module(common
     src/mesh_sequence.cpp
     src/skeleton.cpp
     src/surface_denoiser.cpp
+    src/rotation_fit.cpp
   PUBLIC_DEPS Eigen3::Eigen)

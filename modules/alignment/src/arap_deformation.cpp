@@ -1,5 +1,5 @@
 #include <pcl/kinematics/alignment/arap_deformation.h>
-#include <pcl/kinematics/alignment/rotation_fit.h>
+#include <pcl/kinematics/common/rotation_fit.h>
 #include <pcl/kinematics/common/exceptions.h>
 
 #include <Eigen/Geometry>

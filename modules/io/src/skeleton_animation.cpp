@@ -3,9 +3,9 @@
 #include <pcl/kinematics/io/gltf_io.h>
 
 #include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/rotation_fit.h>
 
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 
 #include <cmath>
 #include <optional>
@@ -103,21 +103,18 @@ private:
   std::vector<RigJoint> nodes_;
 };
 
-/** The rotation R that best turns the \a from vectors onto the \a to vectors (least squares,
-  * Kabsch), or nothing when they do not fix one (fewer than two directions). */
+/** The rotation R that best turns the \a from directions onto the \a to directions (Kabsch,
+  * fitRotation ()), or nothing when they do not fix one (fewer than two directions). */
 std::optional<Eigen::Matrix3d>
 bestRotation (const std::vector<Eigen::Vector3d>& from, const std::vector<Eigen::Vector3d>& to)
 {
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
   for (std::size_t i = 0; i < from.size (); ++i)
-    covariance += to[i].normalized () * from[i].normalized ().transpose ();
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd (covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Vector3d sigma = svd.singularValues ();
+    covariance += from[i].normalized () * to[i].normalized ().transpose ();
+  const Eigen::Vector3d sigma = computeSignedSvd3 (covariance).singular_values.cwiseAbs ();
   if (!(sigma[1] > 1e-6 * sigma[0]))
     return std::nullopt;
-  Eigen::Matrix3d fix = Eigen::Matrix3d::Identity ();
-  fix (2, 2) = (svd.matrixU () * svd.matrixV ().transpose ()).determinant () < 0.0 ? -1.0 : 1.0;
-  return svd.matrixU () * fix * svd.matrixV ().transpose ();
+  return fitRotation (covariance);
 }
 
 /** Per rig joint, its rotation relative to its parent in frame \a f, where the rest pose has

@@ -24,7 +24,7 @@ namespace kinematics {
   * iteration fits every R_i to its one-ring covariance (local step: the Kabsch rotation by a
   * signed 3x3 SVD, reflection fix included; from the second iteration on, Newton steps from
   * the previous R_i reach the same maximiser faster and the SVD is the fallback, see
-  * rotation_fit.h), then solves (L + lambda C) p' = b(R) + lambda C t (global step). The
+  * common/rotation_fit.h), then solves (L + lambda C) p' = b(R) + lambda C t (global step). The
   * system matrix depends only on the reference mesh, the edge weighting and the constraint
   * set, so it is factored once (sparse LDL^T with a fill-reducing ordering) and reused for
   * every target frame and every iteration: new targets change only the right-hand side.

@@ -1,4 +1,4 @@
-#include <pcl/kinematics/alignment/rotation_fit.h>
+#include <pcl/kinematics/common/rotation_fit.h>
 
 #include <algorithm>
 #include <cmath>
