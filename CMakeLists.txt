@@ -31,7 +31,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(PCL 1.12 REQUIRED COMPONENTS common io)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io kdtree surface)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore ImagingCore)
 
 # Where the real captures live (see ../shared/data/README.md); tests skip without them.

@@ -9,18 +9,18 @@ namespace kinematics {
 namespace apps {
 
 std::string
-sequenceFrameName (int f)
+sequenceFrameName (int f, const std::string& extension)
 {
-  char name[32];
-  std::snprintf (name, sizeof (name), "frame_%04d.ply", f);
-  return name;
+  char number[16];
+  std::snprintf (number, sizeof (number), "%04d", f);
+  return "frame_" + std::string (number) + "." + extension;
 }
 
 void
 removeEarlierSequence (const std::filesystem::path& dir)
 {
   std::filesystem::remove (dir / "ground_truth.json");
-  const std::regex frame_file ("frame_[0-9]{4,}\\.ply");
+  const std::regex frame_file ("frame_[0-9]{4,}\\.(ply|pcd)");
   std::vector<std::filesystem::path> stale;
   for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator (dir))
     if (entry.is_regular_file () && std::regex_match (entry.path ().filename ().string (), frame_file))

@@ -13,6 +13,8 @@
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/common/surface_denoiser.h>
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/point_cloud_io.h>
+#include <pcl/kinematics/io/point_cloud_mesher.h>
 #include <pcl/kinematics/io/sequence_io.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/topology/topology_segmenter.h>
@@ -43,6 +45,9 @@ struct Options
   std::string stop_after = "skeleton";
   int threads = 0;
   bool quiet = false;
+  // Meshing point clouds, before Step I
+  int poisson_depth = io::PointCloudMesher::kDefaultDepth;
+  int normal_neighbours = io::PointCloudMesher::kDefaultNormalNeighbours;
   // Denoising, before Step I
   int denoise_iterations = SurfaceDenoiser::kDefaultMaxIterations;
   double denoise_roughness = SurfaceDenoiser::kDefaultTargetRoughness;
@@ -82,8 +87,14 @@ loadInput (const Options& options, apps::ProgressBar& bar, apps::RunReport& repo
   if (!options.input.empty ())
   {
     report.beginStage ("load");
-    auto sequence = std::make_shared<MeshSequence> (io::loadMeshSequence (options.input, bar.callback ()));
+    io::PointCloudMesher cloud_mesher;
+    cloud_mesher.setDepth (options.poisson_depth);
+    cloud_mesher.setNormalNeighbours (options.normal_neighbours);
+    auto sequence = std::make_shared<MeshSequence> (io::loadMeshSequence (options.input, cloud_mesher, bar.callback ()));
     report.json ()["input"] = options.input;
+    if (io::isPointCloudFile (sequence->source (0)))
+      report.json ()["parameters"]["point_cloud_meshing"] = {{"poisson_depth", options.poisson_depth},
+                                                             {"normal_neighbours", options.normal_neighbours}};
     return sequence;
   }
   report.beginStage ("generate");
@@ -513,8 +524,9 @@ main (int argc, char** argv)
                 "kinematic_estimate");
   app.add_option ("-i,--input", options.input,
                   "The mesh sequence: a folder, a glob such as 'capture/*.ply', or one file "
-                  "(PLY, OBJ, OFF, STL; frames ordered by the number in the name). Without it, "
-                  "a built-in synthetic human (40 frames, seed 1, a hand touching the body)");
+                  "(PLY, OBJ, OFF, STL meshes, or PCD point clouds, which are meshed first; frames ordered "
+                  "by the number in the name). Without it, a built-in synthetic human (40 frames, seed 1, "
+                  "a hand touching the body)");
   app.add_option ("-o,--output", options.output, "Folder for report.json and the results")->required ();
   app.add_option ("--stop-after", options.stop_after, "Last stage to run")
       ->check (CLI::IsMember ({"topology", "alignment", "cones", "skeleton"}))
@@ -533,6 +545,14 @@ main (int argc, char** argv)
       return app.add_option (name, value, help)->capture_default_str ()->group (group);
     };
   };
+  const auto clouds = optionIn ("Point clouds (PCD input, meshed before Step I; beyond the paper)");
+  clouds ("--poisson-depth", options.poisson_depth,
+          "Octree depth of the Poisson surface made of each cloud: 2^depth cells across the body "
+          "(7: about 10,000 vertices on a human; each step up quadruples the vertices)")
+      ->check (CLI::Range (4, 12));
+  clouds ("--normal-neighbours", options.normal_neighbours,
+          "Neighbours of each point whose plane gives its normal, where the cloud has none")
+      ->check (CLI::Range (3, 1000));
   const auto denoise = optionIn ("Denoising (before Step I; beyond the paper)");
   denoise ("--denoise-iterations", options.denoise_iterations,
            "Most Taubin smoothing steps per frame for frames rougher than --denoise-roughness (0: off)")

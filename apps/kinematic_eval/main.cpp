@@ -4,12 +4,14 @@
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/evaluation/skeleton_evaluator.h>
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/point_cloud_io.h>
 #include <pcl/kinematics/io/sequence_io.h>
 #include <pcl/kinematics/io/skeleton_io.h>
 
 #include <app_main.h>
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -39,6 +41,21 @@ struct Scale
   std::string origin;
 };
 
+/** The bounding-box diagonal of a mesh file's vertices or a point cloud's points (not NaN). */
+double
+firstFrameDiagonal (const std::string& file)
+{
+  if (!kin::io::isPointCloudFile (file))
+    return kin::io::loadMesh (file).boundingBoxDiagonal ();
+  bool has_normals = false;
+  const auto cloud = kin::io::loadPointCloud (file, has_normals);
+  Eigen::AlignedBox3d box;
+  for (const pcl::PointNormal& point : *cloud)
+    if (!std::isnan (point.x) && !std::isnan (point.y) && !std::isnan (point.z))
+      box.extend (Eigen::Vector3d (point.x, point.y, point.z));
+  return box.isEmpty () ? 0.0 : box.diagonal ().norm ();
+}
+
 /** EVALUATION.md: s is the bounding-box diagonal of the input's first frame; without an input,
   * the ground truth's own record of it.
   */
@@ -48,8 +65,7 @@ chooseScale (const std::string& input, const kin::Skeleton& truth)
   if (!input.empty ())
   {
     const std::vector<std::string> files = kin::io::listSequenceFiles (input);
-    const kin::TriangleMesh first = kin::io::loadMesh (files.front ());
-    const double diagonal = first.boundingBoxDiagonal ();
+    const double diagonal = firstFrameDiagonal (files.front ());
     if (!(diagonal > 0.0) || !std::isfinite (diagonal))
       throw kin::KinematicsException ("the first frame has no extent (bounding-box diagonal " +
                                       std::to_string (diagonal) + ")", files.front (), 0);
@@ -217,7 +233,7 @@ main (int argc, char** argv)
   app.add_option ("--estimate", options.estimate, "estimated skeleton.json")->required ();
   app.add_option ("--truth", options.truth, "ground-truth skeleton.json")->required ();
   app.add_option ("--input", options.input,
-                  "the input sequence (directory, glob or file) whose first frame gives s");
+                  "the input sequence (directory, glob or file) whose first frame gives s (a point cloud: its points)");
   app.add_flag ("--json", options.json,
                 "print one JSON object with the seven figures of EVALUATION.md");
   // Bad options or input: one line on stderr and exit code 2 (app_support).

@@ -1,12 +1,15 @@
 // kinematic_synth: an articulated test body moving over a sequence of frames, written as one
-// binary PLY per frame (vertex property `int label` = the nearest limb) and the ground truth
+// binary PLY per frame (vertex property `int label` = the nearest limb) or, with --point-cloud,
+// one PCD cloud of points drawn on the surface, and the ground truth
 // DIR/ground_truth.json (../shared/spec/skeleton-json.md).
 
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/point_cloud_io.h>
 #include <pcl/kinematics/io/skeleton_io.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/synthetic/body_presets.h>
+#include <pcl/kinematics/synthetic/surface_sampling.h>
 
 #include <app_main.h>
 #include <progress_bar.h>
@@ -38,6 +41,7 @@ struct Options
   int resolution = synth::ArticulatedBodyGenerator::kDefaultResolution;
   double variation = 0.05;
   int threads = 2;
+  int point_cloud = 0;
   std::string output;
   bool quiet = false;
 };
@@ -82,9 +86,19 @@ run (const Options& options)
   int fewest = sequence.frames[0].vertexCount (), most = fewest;
   for (int f = 0; f < frames; ++f)
   {
-    kin::io::MeshAttributes attributes;
-    attributes.labels = sequence.labels[f];
-    kin::io::saveMesh ((dir / kin::apps::sequenceFrameName (f)).string (), sequence.frames[f], attributes);
+    if (options.point_cloud > 0)
+    {
+      // Each frame its own draw: a capture's points have no relation from frame to frame.
+      const std::uint64_t frame_seed = options.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t> (f);
+      kin::io::savePointCloud ((dir / kin::apps::sequenceFrameName (f, "pcd")).string (),
+                               synth::sampleSurfacePoints (sequence.frames[f], options.point_cloud, frame_seed));
+    }
+    else
+    {
+      kin::io::MeshAttributes attributes;
+      attributes.labels = sequence.labels[f];
+      kin::io::saveMesh ((dir / kin::apps::sequenceFrameName (f)).string (), sequence.frames[f], attributes);
+    }
     fewest = std::min (fewest, sequence.frames[f].vertexCount ());
     most = std::max (most, sequence.frames[f].vertexCount ());
     kin::reportProgress (progress, "write", static_cast<std::size_t> (f + 1), static_cast<std::size_t> (frames));
@@ -161,6 +175,10 @@ main (int argc, char** argv)
   app.add_option ("--threads", options.threads, "threads that extract surfaces (results do not depend on it)")
       ->check (CLI::Range (1, 256))
       ->capture_default_str ();
+  app.add_option ("--point-cloud", options.point_cloud,
+                  "write each frame as a point cloud of N points drawn uniformly over the surface, "
+                  "without normals (DIR/frame_0000.pcd, ...), as a depth camera or multi-view rig gives them")
+      ->check (CLI::PositiveNumber);
   app.add_option ("--output", options.output, "output directory (created if missing)")->required ();
   app.add_flag ("--quiet", options.quiet, "no progress and no summary on stderr");
   // Bad options or input: one line on stderr and exit code 2 (app_support).

@@ -2,8 +2,11 @@
 // under 3 s), and one 40,962-vertex sphere in every format.
 
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/point_cloud_mesher.h>
 #include <pcl/kinematics/io/sequence_io.h>
+#include <pcl/kinematics/synthetic/articulated_body_generator.h>
 #include <pcl/kinematics/synthetic/primitives.h>
+#include <pcl/kinematics/synthetic/surface_sampling.h>
 
 #include <benchmark/benchmark.h>
 
@@ -114,6 +117,42 @@ BENCHMARK_CAPTURE (BM_LoadMesh, obj, std::string ("sphere.obj"))->Unit (benchmar
 BENCHMARK_CAPTURE (BM_LoadMesh, off, std::string ("sphere.off"))->Unit (benchmark::kMillisecond);
 BENCHMARK_CAPTURE (BM_LoadMesh, stl_binary, std::string ("binary.stl"))->Unit (benchmark::kMillisecond);
 BENCHMARK_CAPTURE (BM_LoadMesh, stl_ascii, std::string ("ascii.stl"))->Unit (benchmark::kMillisecond);
+
+/** One frame of a point-cloud capture of a generated human: range (0) points drawn on its
+  * surface, meshed at Poisson depth range (1) (normals estimated and oriented, Poisson, small
+  * pieces dropped). */
+void
+BM_MeshPointCloud (benchmark::State& state)
+{
+  synthetic::ArticulatedBodyGenerator generator;
+  generator.setPreset ("human");
+  generator.setFrameCount (1);
+  generator.setSeed (5);
+  synthetic::SyntheticSequence human;
+  generator.generate (human);
+  const Vertices points = synthetic::sampleSurfacePoints (human.frames[0], static_cast<int> (state.range (0)), 5);
+  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>> ();
+  for (Eigen::Index i = 0; i < points.rows (); ++i)
+    cloud->push_back (pcl::PointXYZ (static_cast<float> (points (i, 0)), static_cast<float> (points (i, 1)),
+                                     static_cast<float> (points (i, 2))));
+  io::PointCloudMesher mesher;
+  mesher.setDepth (static_cast<int> (state.range (1)));
+  mesher.setInputCloud (cloud);
+  TriangleMesh mesh;
+  for (auto _ : state)
+  {
+    mesher.reconstruct (mesh);
+    benchmark::DoNotOptimize (mesh.vertices ().data ());
+  }
+  state.counters["vertices"] = mesh.vertexCount ();
+}
+BENCHMARK (BM_MeshPointCloud)
+    ->Args ({20000, 7})
+    ->Args ({20000, 6})
+    ->Args ({50000, 7})
+    ->Args ({50000, 8})
+    ->Unit (benchmark::kMillisecond)
+    ->UseRealTime ();
 
 }  // namespace
 

@@ -11,6 +11,7 @@ pcl_kinematics_add_module(synthetic
     src/skinning.cpp
     src/ground_truth.cpp
     src/articulated_body_generator.cpp
+    src/surface_sampling.cpp
   PUBLIC_DEPS pcl_kinematics::common
   # VTK only inside src/iso_surface.cpp (flying edges); no VTK type in a public header.
   PRIVATE_DEPS VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore Threads::Threads)

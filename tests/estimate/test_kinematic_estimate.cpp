@@ -239,6 +239,37 @@ TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAre
   EXPECT_EQ (rig["animations"][0]["channels"].size (), rig["nodes"].size ());  // every joint and the root's position
 }
 
+TEST_F (KinematicEstimate, PointCloudsAreMeshedAndGiveTheSkeleton)
+{
+  // A human as a capture rig gives it: each frame a cloud of points drawn anew on the surface,
+  // without normals (seed 463, not used to choose any setting).
+  if (!fs::exists (test::appPath ("kinematic_eval")))
+    GTEST_SKIP () << "kinematic_eval is not built";
+  const fs::path clouds = dir_ / "clouds";
+  const auto made = test::runApp ("kinematic_synth", "--preset human --frames 24 --seed 463 --point-cloud 15000 --quiet --output " +
+                                                         clouds.string (), dir_);
+  ASSERT_EQ (made.exit_code, 0) << made.err;
+  ASSERT_TRUE (fs::exists (clouds / "frame_0023.pcd"));
+  const fs::path out = dir_ / "out";
+  const auto run = estimate ("--input " + clouds.string () + " --output " + out.string ());
+  ASSERT_EQ (run.exit_code, 0) << run.err;
+  const nlohmann::json report = nlohmann::json::parse (io::readTextFile ((out / "report.json").string ()));
+  EXPECT_EQ (report["parameters"]["point_cloud_meshing"]["poisson_depth"], 7);
+  for (const auto& count : report["vertex_counts"])  // one closed surface of about 10,000 vertices
+    EXPECT_GT (count.get<int> (), 5000);
+  EXPECT_EQ (report["topology_signatures"][0]["components"], 1);
+  EXPECT_EQ (report["topology_signatures"][0]["genus"], 0);
+  const auto scored = test::runApp ("kinematic_eval", "--json --estimate " + (out / "skeleton.json").string () +
+                                                          " --truth " + (clouds / "ground_truth.json").string (),
+                                    dir_);
+  ASSERT_EQ (scored.exit_code, 0) << scored.err;
+  const nlohmann::json score = nlohmann::json::parse (scored.out);
+  EXPECT_LE (score["joint_error_mean"].get<double> (), 1.5);
+  EXPECT_GE (score["recall"].get<double> (), 0.75);
+  EXPECT_GE (score["precision"].get<double> (), 0.75);
+  EXPECT_LT (score["bone_length_cv"].get<double> (), 0.1);
+}
+
 TEST_F (KinematicEstimate, StoppingBeforeTheSkeletonWritesNoSkeleton)
 {
   const fs::path frames = makeFrames ();

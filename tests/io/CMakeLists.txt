@@ -9,4 +9,5 @@ pcl_kinematics_add_test(io
     test_rig_io.cpp
     test_kinematic_rig.cpp
     test_pcl_conversions.cpp
+    test_point_cloud.cpp
   LIBS pcl_kinematics::io pcl_kinematics::synthetic nlohmann_json::nlohmann_json)

@@ -1,5 +1,5 @@
-// The only file of the library that includes PCL: adapters between TriangleMesh and PCL's
-// mesh and cloud types.
+// Adapters between TriangleMesh and PCL's mesh and cloud types (with point_cloud_io.cpp and
+// point_cloud_mesher.cpp, the files of the library that include PCL).
 
 #include <pcl/kinematics/io/pcl_conversions.h>
 

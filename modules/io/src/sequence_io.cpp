@@ -1,4 +1,6 @@
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/point_cloud_io.h>
+#include <pcl/kinematics/io/point_cloud_mesher.h>
 #include <pcl/kinematics/io/sequence_io.h>
 
 #include "mesh_formats.h"
@@ -35,14 +37,28 @@ hasGlobCharacters (const std::string& spec)
   return spec.find_first_of ("*?[") != std::string::npos;
 }
 
-/** Whether \a path is a regular, visible mesh file (temporary files of writers start with '.'). */
+/** Whether \a path is a regular, visible mesh or point-cloud file (temporary files of writers
+  * start with '.'). */
 bool
-isVisibleMeshFile (const fs::path& path)
+isVisibleFrameFile (const fs::path& path)
 {
   std::error_code error;
   const std::string name = path.filename ().string ();
   return !name.empty () && name[0] != '.' && fs::is_regular_file (path, error) &&
-         detail::isMeshExtension (detail::lowerExtension (name));
+         (detail::isMeshExtension (detail::lowerExtension (name)) || isPointCloudFile (name));
+}
+
+/** Frames of one sequence are all meshes or all clouds: a folder holding both is most likely
+  * clouds beside the meshes made of them, and mixing them would double the frames. */
+void
+checkOneKind (const std::vector<std::string>& files, const std::string& spec)
+{
+  const auto clouds = std::count_if (files.begin (), files.end (), [] (const std::string& f) { return isPointCloudFile (f); });
+  if (clouds > 0 && clouds < static_cast<std::ptrdiff_t> (files.size ()))
+    throw KinematicsException ("holds " + std::to_string (clouds) + " point clouds and " +
+                                   std::to_string (files.size () - clouds) +
+                                   " mesh files; name one kind with a pattern such as 'DIR/*.pcd'",
+                               spec);
 }
 
 /** How frames sort: by the last number in the file name (as a number of any length), files
@@ -101,12 +117,12 @@ listDirectory (const std::string& directory)
   std::vector<std::string> files;
   std::error_code error;
   for (fs::directory_iterator it (directory, error), end; !error && it != end; it.increment (error))
-    if (isVisibleMeshFile (it->path ()))
+    if (isVisibleFrameFile (it->path ()))
       files.push_back (it->path ().string ());
   if (error)
     throw KinematicsException ("cannot list the directory: " + error.message (), directory);
   if (files.empty ())
-    throw KinematicsException ("the directory contains no mesh files (.ply, .obj, .off, .stl)",
+    throw KinematicsException ("the directory contains no mesh files (.ply, .obj, .off, .stl) or point clouds (.pcd)",
                                directory);
   return files;
 }
@@ -128,18 +144,23 @@ expandGlob (const std::string& pattern)
                                pattern);
   std::vector<std::string> files;
   for (const std::string& path : all)
-    if (isVisibleMeshFile (path))
+    if (isVisibleFrameFile (path))
       files.push_back (path);
   if (files.empty ())
     throw KinematicsException ("the pattern matches " + std::to_string (all.size ()) +
-                               " paths but none is a mesh file (.ply, .obj, .off, .stl)", pattern);
+                                   " paths but none is a mesh file (.ply, .obj, .off, .stl) or point cloud (.pcd)",
+                               pattern);
   return files;
 }
 
-/** Reads frame \a f; shares \a shared when the frame has exactly its triangles. */
+/** Reads frame \a f, meshing a point cloud with \a cloud_mesher; shares \a shared when the
+  * frame has exactly its triangles. */
 TriangleMesh
-loadFrame (const std::string& file, const MeshTopology::ConstPtr& shared, detail::FileBuffer& buffer)
+loadFrame (const std::string& file, const MeshTopology::ConstPtr& shared, const PointCloudMesher& cloud_mesher,
+           detail::FileBuffer& buffer)
 {
+  if (isPointCloudFile (file))
+    return loadMeshedPointCloud (file, cloud_mesher);
   detail::RawMesh raw = detail::loadRawMesh (file, buffer);
   Vertices vertices = detail::verticesOf (raw);
   Faces faces = detail::facesOf (raw);
@@ -156,8 +177,8 @@ class ParallelFrameLoader
 {
 public:
   ParallelFrameLoader (const std::vector<std::string>& files, MeshTopology::ConstPtr shared,
-                       std::vector<std::optional<TriangleMesh>>& frames)
-    : files_ (files), shared_ (std::move (shared)), frames_ (frames), errors_ (files.size ()),
+                       const PointCloudMesher& cloud_mesher, std::vector<std::optional<TriangleMesh>>& frames)
+    : files_ (files), shared_ (std::move (shared)), cloud_mesher_ (cloud_mesher), frames_ (frames), errors_ (files.size ()),
       first_error_ (static_cast<int> (files.size ()))
   {}
 
@@ -205,7 +226,7 @@ private:
         break;
       try
       {
-        frames_[f] = loadFrame (files_[f], shared_, buffer);
+        frames_[f] = loadFrame (files_[f], shared_, cloud_mesher_, buffer);
       }
       catch (const KinematicsException& error)
       {
@@ -264,6 +285,7 @@ private:
 
   const std::vector<std::string>& files_;
   const MeshTopology::ConstPtr shared_;
+  const PointCloudMesher& cloud_mesher_;
   std::vector<std::optional<TriangleMesh>>& frames_;
   std::vector<std::exception_ptr> errors_;
   std::atomic<int> next_{1};
@@ -295,6 +317,7 @@ listSequenceFiles (const std::string& spec)
     files = expandGlob (spec);
   else
     throw KinematicsException ("path does not exist", spec);
+  checkOneKind (files, spec);
   sortByFrameNumber (files);
   return files;
 }
@@ -302,11 +325,24 @@ listSequenceFiles (const std::string& spec)
 MeshSequence
 loadMeshSequence (const std::string& spec, const ProgressCallback& progress)
 {
-  return loadMeshSequence (listSequenceFiles (spec), progress);
+  return loadMeshSequence (spec, PointCloudMesher (), progress);
+}
+
+MeshSequence
+loadMeshSequence (const std::string& spec, const PointCloudMesher& cloud_mesher, const ProgressCallback& progress)
+{
+  return loadMeshSequence (listSequenceFiles (spec), cloud_mesher, progress);
 }
 
 MeshSequence
 loadMeshSequence (const std::vector<std::string>& files, const ProgressCallback& progress)
+{
+  return loadMeshSequence (files, PointCloudMesher (), progress);
+}
+
+MeshSequence
+loadMeshSequence (const std::vector<std::string>& files, const PointCloudMesher& cloud_mesher,
+                  const ProgressCallback& progress)
 {
   if (files.empty ())
     throw KinematicsException ("no frame files given");
@@ -319,7 +355,7 @@ loadMeshSequence (const std::vector<std::string>& files, const ProgressCallback&
   try
   {
     detail::FileBuffer buffer;
-    frames[0] = loadFrame (files[0], nullptr, buffer);
+    frames[0] = loadFrame (files[0], nullptr, cloud_mesher, buffer);
   }
   catch (const KinematicsException& error)
   {
@@ -328,7 +364,7 @@ loadMeshSequence (const std::vector<std::string>& files, const ProgressCallback&
   reportProgress (progress, "load", 1, total);
   if (total > 1)
   {
-    ParallelFrameLoader loader (files, frames[0]->topologyPtr (), frames);
+    ParallelFrameLoader loader (files, frames[0]->topologyPtr (), cloud_mesher, frames);
     loader.run (progress);
   }
 

@@ -1,0 +1,109 @@
+#pragma once
+// A PCL adapter: this header includes PCL's cloud types, the rest of the library does not.
+
+#include <pcl/kinematics/common/triangle_mesh.h>
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <memory>
+#include <string>
+
+namespace pcl {
+namespace kinematics {
+namespace io {
+
+/** \brief Turns one frame of a point-cloud capture into a closed triangle surface, so that the
+  * pipeline (Step I on) can run on clouds (beyond the paper; DESIGN.md's point-cloud input).
+  *
+  * NaN points are skipped: in PCL they mark missing measurements (a depth camera's organised
+  * cloud has one for every pixel without depth).
+  *
+  * Three steps:
+  * 1. **Normals.** Those of the cloud when it has them (every one finite and non-zero);
+  *    otherwise each point's normal is the least-variance axis of its k nearest neighbours
+  *    (setNormalNeighbours ()), and the normals are made to agree along the minimum spanning
+  *    tree of the neighbour graph weighted by 1 - |n_i . n_j| (Hoppe et al. 1992), starting
+  *    outward at the point farthest from the centroid. A body's surface is closed, so that
+  *    needs no sensor position, and it works on clouds merged from many cameras.
+  * 2. **Surface.** Poisson reconstruction (Kazhdan et al. 2006; pcl::Poisson) at octree depth
+  *    setDepth (): a closed, manifold surface whatever the holes and the noise of the cloud.
+  *    The cell width, and so the vertex spacing, is about the cloud's extent / 2^depth.
+  * 3. **Spurious pieces.** Poisson closes small blobs off where points are sparse or normals
+  *    disagree; connected pieces with fewer vertices than setMinimumComponentShare () of the
+  *    largest piece are dropped. Larger pieces stay: a second body is a real topology change.
+  *
+  * A copy holds the settings and the input, so one mesher per thread is a copy of a
+  * configured one.
+  */
+class PointCloudMesher
+{
+public:
+  /** \brief Shared pointer. */
+  using Ptr = std::shared_ptr<PointCloudMesher>;
+  /** \brief Shared pointer to const. */
+  using ConstPtr = std::shared_ptr<const PointCloudMesher>;
+
+  /** \brief Default Poisson octree depth: 2^7 = 128 cells across the cloud, about 10,000
+    * vertices on a human-shaped body, the size the pipeline is tuned and timed at. */
+  static constexpr int kDefaultDepth = 7;
+  /** \brief Default neighbour count of the normal estimate. */
+  static constexpr int kDefaultNormalNeighbours = 16;
+  /** \brief Default smallest share of the largest piece's vertices that a piece keeps. */
+  static constexpr double kDefaultMinimumComponentShare = 0.05;
+
+  /** \brief The cloud to mesh; its normals are estimated. */
+  void
+  setInputCloud (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud);
+
+  /** \brief The cloud to mesh with its normals, used as they are when every one is finite and
+    * non-zero (any orientation of each is fine for the direction, but they must agree with
+    * each other: outward or inward everywhere), estimated otherwise. */
+  void
+  setInputCloud (const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud);
+
+  /** \brief Poisson octree depth, from 4 to 12 (default kDefaultDepth). */
+  void
+  setDepth (int depth);
+
+  /** \brief See setDepth (). */
+  int
+  getDepth () const { return depth_; }
+
+  /** \brief How many nearest neighbours the normal estimate uses, at least 3 (default
+    * kDefaultNormalNeighbours). */
+  void
+  setNormalNeighbours (int k);
+
+  /** \brief See setNormalNeighbours (). */
+  int
+  getNormalNeighbours () const { return normal_neighbours_; }
+
+  /** \brief Pieces of the surface with fewer vertices than \a share times the largest piece's
+    * are dropped, share in [0, 1] (default kDefaultMinimumComponentShare; 0 keeps all). */
+  void
+  setMinimumComponentShare (double share);
+
+  /** \brief See setMinimumComponentShare (). */
+  double
+  getMinimumComponentShare () const { return minimum_component_share_; }
+
+  /** \brief Meshes the input cloud into \a mesh (outward-facing triangles).
+    * \throws KinematicsException when no cloud was set, the cloud has no more points (not NaN)
+    *         than the normal estimate's neighbours, a coordinate is infinite (naming the point),
+    *         all points lie in a plane or on a line, or Poisson gives no surface.
+    */
+  void
+  reconstruct (TriangleMesh& mesh) const;
+
+private:
+  pcl::PointCloud<pcl::PointNormal>::ConstPtr input_;
+  bool input_has_normals_ = false;
+  int depth_ = kDefaultDepth;
+  int normal_neighbours_ = kDefaultNormalNeighbours;
+  double minimum_component_share_ = kDefaultMinimumComponentShare;
+};
+
+}  // namespace io
+}  // namespace kinematics
+}  // namespace pcl

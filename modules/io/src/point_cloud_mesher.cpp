@@ -1,0 +1,345 @@
+// Point cloud to closed surface: normals, their orientation, Poisson, spurious pieces (a PCL
+// adapter: includes PCL's k-d tree and surface reconstruction).
+
+#include <pcl/kinematics/io/point_cloud_mesher.h>
+
+#include <pcl/kinematics/common/exceptions.h>
+#include <pcl/kinematics/common/mesh_topology.h>
+
+#include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/surface/poisson.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <queue>
+#include <thread>
+#include <vector>
+
+namespace pcl {
+namespace kinematics {
+namespace io {
+namespace {
+
+using Cloud = pcl::PointCloud<pcl::PointNormal>;
+using Neighbours = std::vector<std::vector<int>>;
+
+Eigen::Vector3d
+positionOf (const pcl::PointNormal& point)
+{
+  return {point.x, point.y, point.z};
+}
+
+Eigen::Vector3d
+normalOf (const pcl::PointNormal& point)
+{
+  return {point.normal_x, point.normal_y, point.normal_z};
+}
+
+/** The cloud without its NaN points, which mark missing measurements in PCL (a depth camera's
+  * organised cloud has one per pixel without depth); an infinite coordinate is an error. */
+Cloud::ConstPtr
+measuredPoints (const Cloud::ConstPtr& cloud)
+{
+  auto measured = std::make_shared<Cloud> ();
+  measured->reserve (cloud->size ());
+  for (std::size_t i = 0; i < cloud->size (); ++i)
+  {
+    const Eigen::Vector3d p = positionOf ((*cloud)[i]);
+    if (p.hasNaN ())
+      continue;
+    if (!p.allFinite ())
+      throw KinematicsException ("point " + std::to_string (i) + " of the cloud has an infinite coordinate");
+    measured->push_back ((*cloud)[i]);
+  }
+  return measured;
+}
+
+bool
+hasUsableNormals (const Cloud& cloud)
+{
+  return std::all_of (cloud.begin (), cloud.end (), [] (const pcl::PointNormal& point) {
+    const Eigen::Vector3d n = normalOf (point);
+    return n.allFinite () && n.squaredNorm () > 0.0;
+  });
+}
+
+/** The k nearest other points of every point, made symmetric (j lists i when i lists j) so
+  * that the neighbour graph is undirected. */
+Neighbours
+neighbourGraph (const Cloud::ConstPtr& cloud, int k)
+{
+  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  tree.setInputCloud (cloud);
+  const int n = static_cast<int> (cloud->size ());
+  Neighbours neighbours (static_cast<std::size_t> (n));
+  std::vector<int> found;
+  std::vector<float> squared_distances;
+  for (int i = 0; i < n; ++i)
+  {
+    tree.nearestKSearch ((*cloud)[i], k + 1, found, squared_distances);
+    for (int j : found)
+      if (j != i)
+      {
+        neighbours[i].push_back (j);
+        neighbours[j].push_back (i);
+      }
+  }
+  for (std::vector<int>& list : neighbours)
+  {
+    std::sort (list.begin (), list.end ());
+    list.erase (std::unique (list.begin (), list.end ()), list.end ());
+  }
+  return neighbours;
+}
+
+/** The least-variance axis of the point and its neighbours (unoriented). */
+Eigen::Vector3d
+leastVarianceAxis (const Cloud& cloud, int i, const std::vector<int>& neighbours)
+{
+  Eigen::Vector3d mean = positionOf (cloud[i]);
+  for (int j : neighbours)
+    mean += positionOf (cloud[j]);
+  mean /= static_cast<double> (neighbours.size () + 1);
+  Eigen::Matrix3d covariance = (positionOf (cloud[i]) - mean) * (positionOf (cloud[i]) - mean).transpose ();
+  for (int j : neighbours)
+    covariance += (positionOf (cloud[j]) - mean) * (positionOf (cloud[j]) - mean).transpose ();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver (covariance);
+  return solver.eigenvectors ().col (0);  // eigenvalues ascend
+}
+
+/** Hoppe et al. 1992: flips normals so that they agree along the minimum spanning tree of the
+  * neighbour graph weighted by 1 - |n_i . n_j| (the tree follows the smoothest paths, so a flip
+  * is decided between near-parallel normals), each piece of the graph starting outward at its
+  * point farthest from the cloud's centroid. */
+void
+orientAlongSpanningTree (Cloud& cloud, const Neighbours& neighbours)
+{
+  const int n = static_cast<int> (cloud.size ());
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero ();
+  for (const pcl::PointNormal& point : cloud)
+    centroid += positionOf (point);
+  centroid /= static_cast<double> (n);
+
+  std::vector<int> by_distance (static_cast<std::size_t> (n));
+  for (int i = 0; i < n; ++i)
+    by_distance[i] = i;
+  std::sort (by_distance.begin (), by_distance.end (), [&] (int a, int b) {
+    return (positionOf (cloud[a]) - centroid).squaredNorm () > (positionOf (cloud[b]) - centroid).squaredNorm ();
+  });
+
+  const auto flip = [&] (int i) {
+    cloud[i].normal_x = -cloud[i].normal_x;
+    cloud[i].normal_y = -cloud[i].normal_y;
+    cloud[i].normal_z = -cloud[i].normal_z;
+  };
+  std::vector<bool> oriented (static_cast<std::size_t> (n), false);
+  using Edge = std::pair<double, std::pair<int, int>>;  // weight, (from, to)
+  std::priority_queue<Edge, std::vector<Edge>, std::greater<>> frontier;
+  for (int seed : by_distance)
+  {
+    if (oriented[seed])
+      continue;
+    // At the farthest point of a piece the surface faces away from the centroid.
+    if (normalOf (cloud[seed]).dot (positionOf (cloud[seed]) - centroid) < 0.0)
+      flip (seed);
+    oriented[seed] = true;
+    const auto push = [&] (int i) {
+      for (int j : neighbours[i])
+        if (!oriented[j])
+          frontier.push ({1.0 - std::abs (normalOf (cloud[i]).dot (normalOf (cloud[j]))), {i, j}});
+    };
+    push (seed);
+    while (!frontier.empty ())
+    {
+      const auto [from, to] = frontier.top ().second;
+      frontier.pop ();
+      if (oriented[to])
+        continue;
+      if (normalOf (cloud[from]).dot (normalOf (cloud[to])) < 0.0)
+        flip (to);
+      oriented[to] = true;
+      push (to);
+    }
+  }
+}
+
+/** The cloud's normals, estimated and oriented. */
+Cloud::Ptr
+withEstimatedNormals (const Cloud::ConstPtr& input, int k)
+{
+  auto cloud = std::make_shared<Cloud> (*input);
+  const Neighbours neighbours = neighbourGraph (input, k);
+  for (int i = 0; i < static_cast<int> (cloud->size ()); ++i)
+  {
+    const Eigen::Vector3d axis = leastVarianceAxis (*cloud, i, neighbours[i]);
+    (*cloud)[i].normal_x = static_cast<float> (axis.x ());
+    (*cloud)[i].normal_y = static_cast<float> (axis.y ());
+    (*cloud)[i].normal_z = static_cast<float> (axis.z ());
+  }
+  orientAlongSpanningTree (*cloud, neighbours);
+  return cloud;
+}
+
+void
+checkSpansVolume (const Cloud& cloud)
+{
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero ();
+  for (const pcl::PointNormal& point : cloud)
+    mean += positionOf (point);
+  mean /= static_cast<double> (cloud.size ());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
+  for (const pcl::PointNormal& point : cloud)
+    covariance += (positionOf (point) - mean) * (positionOf (point) - mean).transpose ();
+  const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (covariance).eigenvalues ();
+  if (!(spread (0) > 1e-12 * spread (2)))
+    throw KinematicsException ("the cloud's points lie in a plane or on a line: no closed surface can be made of them");
+}
+
+/** Poisson reconstruction of \a cloud (with oriented normals) as vertices and triangles. */
+TriangleMesh
+poissonSurface (const Cloud::ConstPtr& cloud, int depth)
+{
+  pcl::Poisson<pcl::PointNormal> poisson;
+  poisson.setDepth (depth);
+  poisson.setThreads (1);
+  poisson.setInputCloud (cloud);
+  Cloud points;
+  std::vector<pcl::Vertices> polygons;
+  {
+    // PCL's Poisson keeps its octree nodes in a static allocator, so two reconstructions must
+    // not run at once (the sequence loader reads frames on several threads).
+    static std::mutex poisson_mutex;
+    std::lock_guard<std::mutex> lock (poisson_mutex);
+    poisson.reconstruct (points, polygons);
+  }
+  if (points.empty () || polygons.empty ())
+    throw KinematicsException ("Poisson reconstruction gave no surface (too few points, or normals that disagree)");
+  Vertices vertices (static_cast<Eigen::Index> (points.size ()), 3);
+  for (std::size_t i = 0; i < points.size (); ++i)
+    vertices.row (static_cast<Eigen::Index> (i)) = positionOf (points[i]).transpose ();
+  Faces faces (static_cast<Eigen::Index> (polygons.size ()), 3);
+  for (std::size_t f = 0; f < polygons.size (); ++f)
+  {
+    if (polygons[f].vertices.size () != 3)
+      throw KinematicsException ("Poisson reconstruction gave a polygon of " +
+                                 std::to_string (polygons[f].vertices.size ()) + " corners");
+    for (int c = 0; c < 3; ++c)
+      faces (static_cast<Eigen::Index> (f), c) = static_cast<int> (polygons[f].vertices[c]);
+  }
+  return TriangleMesh (std::move (vertices), std::move (faces));
+}
+
+/** \a mesh without its pieces of fewer than \a share times the largest piece's vertices, each
+  * remaining piece wound so that its signed volume is positive (outward normals). */
+TriangleMesh
+largePiecesOutward (const TriangleMesh& mesh, double share)
+{
+  const MeshTopology& topology = mesh.topology ();
+  const std::vector<int>& component = topology.componentOf ();
+  const std::vector<int>& sizes = topology.componentSizes ();
+  const int largest = *std::max_element (sizes.begin (), sizes.end ());
+  const Faces& faces = mesh.faces ();
+  const Vertices& vertices = mesh.vertices ();
+
+  std::vector<double> volume (sizes.size (), 0.0);  // six times each piece's signed volume
+  for (Eigen::Index f = 0; f < faces.rows (); ++f)
+    volume[component[faces (f, 0)]] += vertices.row (faces (f, 0))
+                                           .dot (vertices.row (faces (f, 1)).cross (vertices.row (faces (f, 2))));
+
+  std::vector<int> new_index (static_cast<std::size_t> (vertices.rows ()), -1);
+  int kept = 0;
+  for (Eigen::Index v = 0; v < vertices.rows (); ++v)
+    if (sizes[component[v]] >= share * largest && sizes[component[v]] > 1)
+      new_index[v] = kept++;
+  Vertices kept_vertices (kept, 3);
+  for (Eigen::Index v = 0; v < vertices.rows (); ++v)
+    if (new_index[v] >= 0)
+      kept_vertices.row (new_index[v]) = vertices.row (v);
+  std::vector<Eigen::Vector3i> kept_faces;
+  for (Eigen::Index f = 0; f < faces.rows (); ++f)
+    if (new_index[faces (f, 0)] >= 0)
+    {
+      Eigen::Vector3i corners (new_index[faces (f, 0)], new_index[faces (f, 1)], new_index[faces (f, 2)]);
+      if (volume[component[faces (f, 0)]] < 0.0)
+        std::swap (corners (1), corners (2));
+      kept_faces.push_back (corners);
+    }
+  Faces out_faces (static_cast<Eigen::Index> (kept_faces.size ()), 3);
+  for (std::size_t f = 0; f < kept_faces.size (); ++f)
+    out_faces.row (static_cast<Eigen::Index> (f)) = kept_faces[f].transpose ();
+  return TriangleMesh (std::move (kept_vertices), std::move (out_faces));
+}
+
+}  // namespace
+
+void
+PointCloudMesher::setInputCloud (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr& cloud)
+{
+  if (!cloud)
+  {
+    input_.reset ();
+    return;
+  }
+  auto copy = std::make_shared<Cloud> ();
+  copy->resize (cloud->size ());
+  for (std::size_t i = 0; i < cloud->size (); ++i)
+  {
+    (*copy)[i].x = (*cloud)[i].x;
+    (*copy)[i].y = (*cloud)[i].y;
+    (*copy)[i].z = (*cloud)[i].z;
+    (*copy)[i].normal_x = (*copy)[i].normal_y = (*copy)[i].normal_z = 0.0f;
+  }
+  input_ = std::move (copy);
+}
+
+void
+PointCloudMesher::setInputCloud (const pcl::PointCloud<pcl::PointNormal>::ConstPtr& cloud)
+{
+  input_ = cloud;
+}
+
+void
+PointCloudMesher::setDepth (int depth)
+{
+  if (depth < 4 || depth > 12)
+    throw KinematicsException ("Poisson depth must be in [4, 12], got " + std::to_string (depth));
+  depth_ = depth;
+}
+
+void
+PointCloudMesher::setNormalNeighbours (int k)
+{
+  if (k < 3)
+    throw KinematicsException ("the normal estimate needs at least 3 neighbours, got " + std::to_string (k));
+  normal_neighbours_ = k;
+}
+
+void
+PointCloudMesher::setMinimumComponentShare (double share)
+{
+  if (!(share >= 0.0 && share <= 1.0))
+    throw KinematicsException ("the smallest piece share must be in [0, 1], got " + std::to_string (share));
+  minimum_component_share_ = share;
+}
+
+void
+PointCloudMesher::reconstruct (TriangleMesh& mesh) const
+{
+  if (!input_)
+    throw KinematicsException ("PointCloudMesher: no input cloud (call setInputCloud first)");
+  const Cloud::ConstPtr points = measuredPoints (input_);
+  if (static_cast<int> (points->size ()) <= normal_neighbours_)
+    throw KinematicsException ("the cloud has " + std::to_string (points->size ()) + " points that are not NaN (of " +
+                               std::to_string (input_->size ()) + "); meshing needs more than " +
+                               std::to_string (normal_neighbours_) + " (the normal estimate's neighbours)");
+  checkSpansVolume (*points);
+  const Cloud::ConstPtr oriented = hasUsableNormals (*points) ? points : withEstimatedNormals (points, normal_neighbours_);
+  mesh = largePiecesOutward (poissonSurface (oriented, depth_), minimum_component_share_);
+}
+
+}  // namespace io
+}  // namespace kinematics
+}  // namespace pcl
