@@ -2,6 +2,7 @@
 // under 3 s), and one 40,962-vertex sphere in every format.
 
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/pcl_conversions.h>
 #include <pcl/kinematics/io/point_cloud_mesher.h>
 #include <pcl/kinematics/io/sequence_io.h>
 #include <pcl/kinematics/synthetic/articulated_body_generator.h>
@@ -131,13 +132,9 @@ BM_MeshPointCloud (benchmark::State& state)
   synthetic::SyntheticSequence human;
   generator.generate (human);
   const Vertices points = synthetic::sampleSurfacePoints (human.frames[0], static_cast<int> (state.range (0)), 5);
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>> ();
-  for (Eigen::Index i = 0; i < points.rows (); ++i)
-    cloud->push_back (pcl::PointXYZ (static_cast<float> (points (i, 0)), static_cast<float> (points (i, 1)),
-                                     static_cast<float> (points (i, 2))));
   io::PointCloudMesher mesher;
   mesher.setDepth (static_cast<int> (state.range (1)));
-  mesher.setInputCloud (cloud);
+  mesher.setInputCloud (io::toPointCloud (points));
   TriangleMesh mesh;
   for (auto _ : state)
   {

@@ -6,6 +6,7 @@
 
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/io/mesh_io.h>
+#include <pcl/kinematics/io/pcl_conversions.h>
 #include <pcl/kinematics/io/point_cloud_io.h>
 #include <pcl/kinematics/io/point_cloud_mesher.h>
 #include <pcl/kinematics/io/sequence_io.h>
@@ -38,16 +39,6 @@ signedVolume (const TriangleMesh& mesh)
   return six_volume / 6.0;
 }
 
-pcl::PointCloud<pcl::PointXYZ>::Ptr
-cloudOf (const Vertices& points)
-{
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>> ();
-  for (Eigen::Index i = 0; i < points.rows (); ++i)
-    cloud->push_back (pcl::PointXYZ (static_cast<float> (points (i, 0)), static_cast<float> (points (i, 1)),
-                                     static_cast<float> (points (i, 2))));
-  return cloud;
-}
-
 /** Points drawn on a sphere of \a radius about \a centre. */
 Vertices
 spherePoints (int count, double radius, const Eigen::Vector3d& centre, std::uint64_t seed)
@@ -64,7 +55,7 @@ meshed (const Vertices& points, const std::function<void (io::PointCloudMesher&)
   io::PointCloudMesher mesher;
   if (configure)
     configure (mesher);
-  mesher.setInputCloud (cloudOf (points));
+  mesher.setInputCloud (io::toPointCloud (points));
   TriangleMesh mesh;
   mesher.reconstruct (mesh);
   return mesh;
@@ -257,7 +248,7 @@ TEST (PointCloudMesher, BadCloudsAndSettingsAreRejected)
   EXPECT_THROW (mesher.reconstruct (mesh), KinematicsException);  // no input
 
   const auto message = [&] (const Vertices& points) {
-    mesher.setInputCloud (cloudOf (points));
+    mesher.setInputCloud (io::toPointCloud (points));
     try
     {
       mesher.reconstruct (mesh);
@@ -374,6 +365,15 @@ TEST_F (PointCloudFiles, AFolderOfCloudsLoadsAsOneMeshedFrameEach)
     EXPECT_EQ (sequence[f].topology ().componentCount (), 1);
     EXPECT_LT (largestSphereDeviation (sequence[f], 1.0 + 0.2 * f), 0.05);
   }
+
+  // A mesh file without faces is a point set (as scanners write PLY), meshed the same way.
+  const Vertices points = spherePoints (5000, 1.5, Eigen::Vector3d::Zero (), 40);
+  io::saveMesh (path ("points.ply"), TriangleMesh (points, Faces (0, 3)));
+  const MeshSequence point_set = io::loadMeshSequence (path ("points.ply"), coarse);
+  ASSERT_EQ (point_set.size (), 1);
+  EXPECT_EQ (point_set[0].topology ().componentCount (), 1);
+  EXPECT_LT (largestSphereDeviation (point_set[0], 1.5), 0.05);
+  std::filesystem::remove (path ("points.ply"));
 
   // Meshes beside the clouds: the folder is refused, a pattern picks one kind.
   io::saveMesh (path ("mesh_0.ply"), sequence[0]);

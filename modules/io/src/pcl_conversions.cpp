@@ -146,20 +146,23 @@ fromPointCloud (const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<p
 }
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr
-toPointCloud (const TriangleMesh& mesh)
+toPointCloud (const Vertices& points)
 {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>> ();
-  cloud->resize (static_cast<std::size_t> (mesh.vertexCount ()));
-  for (int v = 0; v < mesh.vertexCount (); ++v)
-  {
-    const Eigen::Vector3d p = mesh.vertex (v);
-    (*cloud)[v] = pcl::PointXYZ (static_cast<float> (p.x ()), static_cast<float> (p.y ()),
-                                 static_cast<float> (p.z ()));
-  }
+  cloud->resize (static_cast<std::size_t> (points.rows ()));
+  for (Eigen::Index i = 0; i < points.rows (); ++i)
+    (*cloud)[i] = pcl::PointXYZ (static_cast<float> (points (i, 0)), static_cast<float> (points (i, 1)),
+                                 static_cast<float> (points (i, 2)));
   cloud->width = static_cast<std::uint32_t> (cloud->size ());
   cloud->height = 1;
-  cloud->is_dense = true;
+  cloud->is_dense = points.allFinite ();
   return cloud;
+}
+
+pcl::PointCloud<pcl::PointXYZ>::Ptr
+toPointCloud (const TriangleMesh& mesh)
+{
+  return toPointCloud (mesh.vertices ());
 }
 
 }  // namespace io

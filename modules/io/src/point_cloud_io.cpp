@@ -1,5 +1,6 @@
 // PCD files in and out (a PCL adapter: includes PCL's io).
 
+#include <pcl/kinematics/io/pcl_conversions.h>
 #include <pcl/kinematics/io/point_cloud_io.h>
 #include <pcl/kinematics/io/point_cloud_mesher.h>
 
@@ -222,6 +223,16 @@ savePointCloud (const std::string& path, const Vertices& points, const Vertices&
       out += sizeof (float);
     }
   detail::writeFileAtomic (path, content);
+}
+
+TriangleMesh
+meshPointSet (const Vertices& points, const PointCloudMesher& mesher)
+{
+  PointCloudMesher point_mesher = mesher;
+  point_mesher.setInputCloud (toPointCloud (points));
+  TriangleMesh mesh;
+  point_mesher.reconstruct (mesh);
+  return mesh;
 }
 
 TriangleMesh

@@ -153,7 +153,7 @@ expandGlob (const std::string& pattern)
   return files;
 }
 
-/** Reads frame \a f, meshing a point cloud with \a cloud_mesher; shares \a shared when the
+/** Reads frame \a f, meshing a point cloud (or a mesh file without faces) with \a cloud_mesher; shares \a shared when the
   * frame has exactly its triangles. */
 TriangleMesh
 loadFrame (const std::string& file, const MeshTopology::ConstPtr& shared, const PointCloudMesher& cloud_mesher,
@@ -163,6 +163,8 @@ loadFrame (const std::string& file, const MeshTopology::ConstPtr& shared, const 
     return loadMeshedPointCloud (file, cloud_mesher);
   detail::RawMesh raw = detail::loadRawMesh (file, buffer);
   Vertices vertices = detail::verticesOf (raw);
+  if (raw.triangles.empty () && vertices.rows () > 0)  // a point set, as scanners write PLY
+    return meshPointSet (vertices, cloud_mesher);
   Faces faces = detail::facesOf (raw);
   if (shared && shared->vertexCount () == vertices.rows () && shared->faces ().rows () == faces.rows () &&
       shared->faces () == faces)

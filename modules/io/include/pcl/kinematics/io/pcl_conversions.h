@@ -31,6 +31,10 @@ toPolygonMesh (const TriangleMesh& mesh);
 TriangleMesh
 fromPointCloud (const pcl::PointCloud<pcl::PointXYZ>& cloud, const std::vector<pcl::Vertices>& polygons);
 
+/** \brief \a points (one row per point) as a PointXYZ cloud, in float precision. */
+pcl::PointCloud<pcl::PointXYZ>::Ptr
+toPointCloud (const Vertices& points);
+
 /** \brief The vertices of \a mesh as a PointXYZ cloud. */
 pcl::PointCloud<pcl::PointXYZ>::Ptr
 toPointCloud (const TriangleMesh& mesh);

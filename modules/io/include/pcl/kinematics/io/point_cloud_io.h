@@ -35,6 +35,13 @@ loadPointCloud (const std::string& path, bool& has_normals);
 void
 savePointCloud (const std::string& path, const Vertices& points, const Vertices& normals = Vertices ());
 
+/** \brief Meshes \a points (one row per point; normals are estimated) with a copy of \a mesher:
+  * a mesh file without faces, as scanners write their point sets in PLY, is one.
+  * \throws KinematicsException (see PointCloudMesher::reconstruct ()).
+  */
+TriangleMesh
+meshPointSet (const Vertices& points, const PointCloudMesher& mesher);
+
 /** \brief Reads the PCD file \a path and meshes it with a copy of \a mesher.
   * \throws KinematicsException naming the file (see loadPointCloud () and
   *         PointCloudMesher::reconstruct ()).

@@ -28,7 +28,8 @@ listSequenceFiles (const std::string& spec);
 
 /** \brief Loads the sequence that \a spec names (see listSequenceFiles()), one frame per file.
   *
-  * A point-cloud frame (.pcd) is meshed by a PointCloudMesher with its default settings.
+  * A point-cloud frame (.pcd), or a mesh file without faces (a scanner's point set), is meshed
+  * by a PointCloudMesher with its default settings.
   * Frames that have exactly the triangles of frame 0 share its MeshTopology, computed once.
   * Frames are parsed in parallel (up to the hardware's thread count, at most 8); \a progress is
   * called with stage "load" only from the calling thread, from 0 to the frame count. A
