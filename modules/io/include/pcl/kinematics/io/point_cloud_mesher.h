@@ -48,7 +48,7 @@ public:
     * vertices on a human-shaped body, the size the pipeline is tuned and timed at. */
   static constexpr int kDefaultDepth = 7;
   /** \brief Default neighbour count of the normal estimate. */
-  static constexpr int kDefaultNormalNeighbours = 16;
+  static constexpr int kDefaultNormalNeighbours = 32;
   /** \brief Default smallest share of the largest piece's vertices that a piece keeps. */
   static constexpr double kDefaultMinimumComponentShare = 0.05;
 
