@@ -48,6 +48,7 @@ struct Options
   // Meshing point clouds, before Step I
   int poisson_depth = io::PointCloudMesher::kDefaultDepth;
   int normal_neighbours = io::PointCloudMesher::kDefaultNormalNeighbours;
+  double cloud_smoothing = io::PointCloudMesher::kDefaultSmoothing;
   // Denoising, before Step I
   int denoise_iterations = SurfaceDenoiser::kDefaultMaxIterations;
   double denoise_roughness = SurfaceDenoiser::kDefaultTargetRoughness;
@@ -90,11 +91,13 @@ loadInput (const Options& options, apps::ProgressBar& bar, apps::RunReport& repo
     io::PointCloudMesher cloud_mesher;
     cloud_mesher.setDepth (options.poisson_depth);
     cloud_mesher.setNormalNeighbours (options.normal_neighbours);
+    cloud_mesher.setSmoothing (options.cloud_smoothing);
     auto sequence = std::make_shared<MeshSequence> (io::loadMeshSequence (options.input, cloud_mesher, bar.callback ()));
     report.json ()["input"] = options.input;
     if (io::isPointCloudFile (sequence->source (0)))
       report.json ()["parameters"]["point_cloud_meshing"] = {{"poisson_depth", options.poisson_depth},
-                                                             {"normal_neighbours", options.normal_neighbours}};
+                                                             {"normal_neighbours", options.normal_neighbours},
+                                                             {"smoothing", options.cloud_smoothing}};
     return sequence;
   }
   report.beginStage ("generate");
@@ -548,11 +551,16 @@ main (int argc, char** argv)
   const auto clouds = optionIn ("Point clouds (PCD input, meshed before Step I; beyond the paper)");
   clouds ("--poisson-depth", options.poisson_depth,
           "Octree depth of the Poisson surface made of each cloud: 2^depth cells across the body "
-          "(7: about 10,000 vertices on a human; each step up quadruples the vertices)")
+          "(7: 11,000-14,000 vertices on a human; each step up gives up to four times the vertices, "
+          "if the cloud has the points for them)")
       ->check (CLI::Range (4, 12));
   clouds ("--normal-neighbours", options.normal_neighbours,
           "Neighbours of each point whose plane gives its normal, where the cloud has none")
       ->check (CLI::Range (3, 1000));
+  clouds ("--cloud-smoothing", options.cloud_smoothing,
+          "Radius of the moving-least-squares smoothing of a cloud without normals, in normal "
+          "neighbourhoods (0: off); tried on noisy captures, doc/point_clouds.md")
+      ->check (CLI::Range (0.0, 10.0));
   const auto denoise = optionIn ("Denoising (before Step I; beyond the paper)");
   denoise ("--denoise-iterations", options.denoise_iterations,
            "Most Taubin smoothing steps per frame for frames rougher than --denoise-roughness (0: off)")

@@ -114,10 +114,14 @@ run (const Options& options)
     int articulated = 0;
     for (bool flag : gt.articulated)
       articulated += flag;
+    const std::string what = options.point_cloud > 0
+                                 ? "clouds of " + std::to_string (options.point_cloud) + " points drawn on surfaces of " +
+                                       std::to_string (fewest) + " to " + std::to_string (most) + " vertices"
+                                 : std::to_string (fewest) + " to " + std::to_string (most) + " vertices";
     std::fprintf (stderr,
-                  "kinematic_synth: %d frames of '%s' (%d to %d vertices) and ground_truth.json in %s: "
+                  "kinematic_synth: %d frames of '%s' (%s) and ground_truth.json in %s: "
                   "%d joints (%d bending), topology changes at %s%s; %.1f s\n",
-                  frames, sequence.body.name.c_str (), fewest, most, dir.string ().c_str (), gt.jointCount (),
+                  frames, sequence.body.name.c_str (), what.c_str (), dir.string ().c_str (), gt.jointCount (),
                   articulated, joined (gt.topology_changes).c_str (),
                   sequence.motion.contact
                       ? (", contact '" + sequence.body.contacts[sequence.motion.contact->target].name + "' in frames " +

@@ -199,10 +199,13 @@ TEST (PointCloudMesher, NoisyPointsStillGiveOneClosedSurfaceNearTheTrueOne)
   std::normal_distribution<double> noise (0.0, 0.01);
   for (Eigen::Index i = 0; i < points.rows (); ++i)
     points.row (i) *= 1.0 + noise (random);
-  const TriangleMesh mesh = meshed (points);
-  ASSERT_EQ (mesh.topology ().componentCount (), 1);
-  EXPECT_EQ (mesh.topology ().componentGenus ()[0], 0);
-  EXPECT_LT (largestSphereDeviation (mesh, 1.0), 0.04);
+  for (const double smoothing : {0.0, 1.0})
+  {
+    const TriangleMesh mesh = meshed (points, [smoothing] (io::PointCloudMesher& m) { m.setSmoothing (smoothing); });
+    ASSERT_EQ (mesh.topology ().componentCount (), 1) << "smoothing " << smoothing;
+    EXPECT_EQ (mesh.topology ().componentGenus ()[0], 0) << "smoothing " << smoothing;
+    EXPECT_LT (largestSphereDeviation (mesh, 1.0), 0.02) << "smoothing " << smoothing;
+  }
 }
 
 TEST (PointCloudMesher, SmallPiecesAreDroppedAndLargeOnesKept)
@@ -272,6 +275,8 @@ TEST (PointCloudMesher, BadCloudsAndSettingsAreRejected)
   EXPECT_THROW (mesher.setNormalNeighbours (2), KinematicsException);
   EXPECT_THROW (mesher.setMinimumComponentShare (-0.1), KinematicsException);
   EXPECT_THROW (mesher.setMinimumComponentShare (std::nan ("")), KinematicsException);
+  EXPECT_THROW (mesher.setSmoothing (-1.0), KinematicsException);
+  EXPECT_THROW (mesher.setSmoothing (std::nan ("")), KinematicsException);
   EXPECT_EQ (mesher.getDepth (), io::PointCloudMesher::kDefaultDepth);  // unchanged by the rejected values
 }
 

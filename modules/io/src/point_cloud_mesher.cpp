@@ -7,6 +7,8 @@
 #include <pcl/kinematics/common/mesh_topology.h>
 
 #include <pcl/kdtree/kdtree_flann.h>
+#include <pcl/search/kdtree.h>
+#include <pcl/surface/mls.h>
 #include <pcl/surface/poisson.h>
 
 #include <Eigen/Eigenvalues>
@@ -166,6 +168,44 @@ orientAlongSpanningTree (Cloud& cloud, const Neighbours& neighbours)
   }
 }
 
+/** The median over the points of the distance to the k-th nearest neighbour: the radius of a
+  * normal estimate's neighbourhood (every 50th point is enough for a median). */
+double
+medianNeighbourhoodRadius (const Cloud::ConstPtr& cloud, int k)
+{
+  pcl::KdTreeFLANN<pcl::PointNormal> tree;
+  tree.setInputCloud (cloud);
+  std::vector<int> found;
+  std::vector<float> squared_distances;
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < cloud->size (); i += 50)
+  {
+    tree.nearestKSearch ((*cloud)[i], k + 1, found, squared_distances);
+    radii.push_back (std::sqrt (static_cast<double> (squared_distances.back ())));
+  }
+  std::nth_element (radii.begin (), radii.begin () + radii.size () / 2, radii.end ());
+  return radii[radii.size () / 2];
+}
+
+/** The points moved onto the quadratic surface fitted round each (moving least squares, PCL's
+  * pcl::MovingLeastSquares) within \a radius: a depth camera's noise along the normals is
+  * averaged out, and a curved limb is not flattened as a plane fit would. */
+Cloud::Ptr
+smoothedByMovingLeastSquares (const Cloud::ConstPtr& cloud, double radius)
+{
+  pcl::MovingLeastSquares<pcl::PointNormal, pcl::PointNormal> mls;
+  mls.setInputCloud (cloud);
+  mls.setPolynomialOrder (2);
+  mls.setSearchMethod (std::make_shared<pcl::search::KdTree<pcl::PointNormal>> ());
+  mls.setSearchRadius (radius);
+  mls.setComputeNormals (false);
+  auto smoothed = std::make_shared<Cloud> ();
+  mls.process (*smoothed);
+  for (pcl::PointNormal& point : *smoothed)  // estimated again from the smoothed points
+    point.normal_x = point.normal_y = point.normal_z = 0.0f;
+  return smoothed;
+}
+
 /** The cloud's normals, estimated and oriented. */
 Cloud::Ptr
 withEstimatedNormals (const Cloud::ConstPtr& input, int k)
@@ -318,6 +358,14 @@ PointCloudMesher::setNormalNeighbours (int k)
 }
 
 void
+PointCloudMesher::setSmoothing (double radius)
+{
+  if (!(radius >= 0.0 && radius <= 10.0))
+    throw KinematicsException ("the smoothing radius must be in [0, 10] neighbourhood radii, got " + std::to_string (radius));
+  smoothing_ = radius;
+}
+
+void
 PointCloudMesher::setMinimumComponentShare (double share)
 {
   if (!(share >= 0.0 && share <= 1.0))
@@ -336,7 +384,16 @@ PointCloudMesher::reconstruct (TriangleMesh& mesh) const
                                std::to_string (input_->size ()) + "); meshing needs more than " +
                                std::to_string (normal_neighbours_) + " (the normal estimate's neighbours)");
   checkSpansVolume (*points);
-  const Cloud::ConstPtr oriented = hasUsableNormals (*points) ? points : withEstimatedNormals (points, normal_neighbours_);
+  Cloud::ConstPtr oriented;
+  if (hasUsableNormals (*points))
+    oriented = points;
+  else
+  {
+    const Cloud::ConstPtr smoothed =
+        smoothing_ > 0.0 ? smoothedByMovingLeastSquares (points, smoothing_ * medianNeighbourhoodRadius (points, normal_neighbours_))
+                         : points;
+    oriented = withEstimatedNormals (smoothed, normal_neighbours_);
+  }
   mesh = largePiecesOutward (poissonSurface (oriented, depth_), minimum_component_share_);
 }
 

@@ -153,8 +153,8 @@ expandGlob (const std::string& pattern)
   return files;
 }
 
-/** Reads frame \a f, meshing a point cloud (or a mesh file without faces) with \a cloud_mesher; shares \a shared when the
-  * frame has exactly its triangles. */
+/** Reads frame \a f, meshing a point cloud (or a mesh file without faces) with \a cloud_mesher;
+  * shares \a shared when the frame has exactly its triangles. */
 TriangleMesh
 loadFrame (const std::string& file, const MeshTopology::ConstPtr& shared, const PointCloudMesher& cloud_mesher,
            detail::FileBuffer& buffer)

@@ -20,8 +20,10 @@ namespace io {
   * cloud has one for every pixel without depth).
   *
   * Three steps:
-  * 1. **Normals.** Those of the cloud when it has them (every one finite and non-zero);
-  *    otherwise each point's normal is the least-variance axis of its k nearest neighbours
+  * 1. **Normals.** Those of the cloud when it has them (every one finite and non-zero; the
+  *    points are then taken as they are). Otherwise the points may first be smoothed by moving
+  *    least squares (a quadratic fitted round each point, setSmoothing (); off by default),
+  *    and each point's normal is the least-variance axis of its k nearest neighbours
   *    (setNormalNeighbours ()), and the normals are made to agree along the minimum spanning
   *    tree of the neighbour graph weighted by 1 - |n_i . n_j| (Hoppe et al. 1992), starting
   *    outward at the point farthest from the centroid. A body's surface is closed, so that
@@ -49,6 +51,9 @@ public:
   static constexpr int kDefaultDepth = 7;
   /** \brief Default neighbour count of the normal estimate. */
   static constexpr int kDefaultNormalNeighbours = 32;
+  /** \brief Default radius of the smoothing, in neighbourhood radii: off (doc/point_clouds.md
+    * has what it did on noisy captures). */
+  static constexpr double kDefaultSmoothing = 0.0;
   /** \brief Default smallest share of the largest piece's vertices that a piece keeps. */
   static constexpr double kDefaultMinimumComponentShare = 0.05;
 
@@ -79,6 +84,16 @@ public:
   int
   getNormalNeighbours () const { return normal_neighbours_; }
 
+  /** \brief Radius of the moving-least-squares smoothing of a cloud without normals, in units of
+    * the normal estimate's neighbourhood (the median distance to the setNormalNeighbours ()-th
+    * nearest point), in [0, 10]; 0 turns it off (default kDefaultSmoothing). */
+  void
+  setSmoothing (double radius);
+
+  /** \brief See setSmoothing (). */
+  double
+  getSmoothing () const { return smoothing_; }
+
   /** \brief Pieces of the surface with fewer vertices than \a share times the largest piece's
     * are dropped, share in [0, 1] (default kDefaultMinimumComponentShare; 0 keeps all). */
   void
@@ -101,6 +116,7 @@ private:
   bool input_has_normals_ = false;
   int depth_ = kDefaultDepth;
   int normal_neighbours_ = kDefaultNormalNeighbours;
+  double smoothing_ = kDefaultSmoothing;
   double minimum_component_share_ = kDefaultMinimumComponentShare;
 };
 
