@@ -3,8 +3,11 @@
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/common/triangle_mesh.h>
 
+#include "test_data.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -17,6 +20,36 @@
 namespace pcl {
 namespace kinematics {
 namespace test {
+
+/** \brief A test with a temporary folder of its own, `dir_`, removed after it. */
+class TempFolderTest : public ::testing::Test
+{
+protected:
+  void
+  SetUp () override
+  {
+    const auto* info = ::testing::UnitTest::GetInstance ()->current_test_info ();
+    // Parameterised names contain '/': keep the folder flat so that TearDown removes it all.
+    std::string name = std::string (info->test_suite_name ()) + "_" + info->name ();
+    std::replace (name.begin (), name.end (), '/', '_');
+    dir_ = makeTempDir (name);
+  }
+
+  void
+  TearDown () override
+  {
+    std::filesystem::remove_all (dir_);
+  }
+
+  /** \brief The path of \a name in the test's folder. */
+  std::string
+  path (const std::string& name) const
+  {
+    return (dir_ / name).string ();
+  }
+
+  std::filesystem::path dir_;
+};
 
 /** \brief Writes \a bytes to \a path as they are. */
 inline void

@@ -18,31 +18,15 @@ using namespace pcl::kinematics::test;
 
 namespace {
 
-class IoErrors : public ::testing::Test
+class IoErrors : public TempFolderTest
 {
 protected:
-  void
-  SetUp () override
-  {
-    // Parameterised names contain '/': keep the folder flat so that TearDown removes it all.
-    std::string name = ::testing::UnitTest::GetInstance ()->current_test_info ()->name ();
-    std::replace (name.begin (), name.end (), '/', '_');
-    dir_ = makeTempDir ("IoErrors_" + name);
-  }
-
-  void
-  TearDown () override
-  {
-    std::filesystem::remove_all (dir_);
-  }
-
   /** Writes \a bytes as \a name and returns its path. */
   std::string
   file (const std::string& name, const std::string& bytes) const
   {
-    const std::string path = (dir_ / name).string ();
-    writeBytes (path, bytes);
-    return path;
+    writeBytes (path (name), bytes);
+    return path (name);
   }
 
   /** Expects loading \a name (holding \a bytes) to fail with the file name and \a reason. */
@@ -52,8 +36,6 @@ protected:
     const std::string path = file (name, bytes);
     return throwsWith ([&] { io::loadMesh (path); }, {path, reason});
   }
-
-  std::filesystem::path dir_;
 };
 
 const char* const kAsciiPlyHeader = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"

@@ -15,29 +15,8 @@ using namespace pcl::kinematics::test;
 
 namespace {
 
-class MeshFormatTest : public ::testing::Test
+class MeshFormatTest : public TempFolderTest
 {
-protected:
-  void
-  SetUp () override
-  {
-    const auto* info = ::testing::UnitTest::GetInstance ()->current_test_info ();
-    dir_ = makeTempDir (std::string (info->test_suite_name ()) + "_" + info->name ());
-  }
-
-  void
-  TearDown () override
-  {
-    std::filesystem::remove_all (dir_);
-  }
-
-  std::string
-  path (const std::string& name) const
-  {
-    return (dir_ / name).string ();
-  }
-
-  std::filesystem::path dir_;
 };
 
 // A sphere moved off the origin so that coordinates are not symmetric round numbers.

@@ -71,29 +71,8 @@ largestSphereDeviation (const TriangleMesh& mesh, double radius, const Eigen::Ve
   return largest;
 }
 
-class PointCloudFiles : public ::testing::Test
+class PointCloudFiles : public test::TempFolderTest
 {
-protected:
-  void
-  SetUp () override
-  {
-    dir_ = test::makeTempDir (std::string ("PointCloudFiles_") +
-                              ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
-  }
-
-  void
-  TearDown () override
-  {
-    std::filesystem::remove_all (dir_);
-  }
-
-  std::string
-  path (const std::string& name) const
-  {
-    return (dir_ / name).string ();
-  }
-
-  std::filesystem::path dir_;
 };
 
 }  // namespace

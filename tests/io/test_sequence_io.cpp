@@ -18,28 +18,9 @@ using namespace pcl::kinematics::test;
 
 namespace {
 
-class SequenceIo : public ::testing::Test
+class SequenceIo : public TempFolderTest
 {
 protected:
-  void
-  SetUp () override
-  {
-    dir_ = makeTempDir (std::string ("SequenceIo_") +
-                        ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
-  }
-
-  void
-  TearDown () override
-  {
-    std::filesystem::remove_all (dir_);
-  }
-
-  std::string
-  path (const std::string& name) const
-  {
-    return (dir_ / name).string ();
-  }
-
   /** A small valid mesh file named \a name in the test folder. */
   void
   touchMesh (const std::string& name) const
@@ -55,8 +36,6 @@ protected:
       result.push_back (std::filesystem::path (file).filename ().string ());
     return result;
   }
-
-  std::filesystem::path dir_;
 };
 
 /** \a count frames of one sphere, each moved and scaled differently (shared connectivity). */
