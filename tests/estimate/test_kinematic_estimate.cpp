@@ -241,15 +241,17 @@ TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAre
 
 TEST_F (KinematicEstimate, PointCloudsAreMeshedAndGiveTheSkeleton)
 {
-  // A human as a capture rig gives it: each frame a cloud of points drawn anew on the surface,
-  // without normals (seed 463, not used to choose any setting).
+  // A human as a capture rig gives it: each frame a cloud of 20,000 points drawn anew on the
+  // surface, without normals (seed 463, not used to choose any setting). The bars come from
+  // seeds 501-507 of the same kind (doc/point_clouds.md): mean error 0.86-1.65%, recall at
+  // least 12 of 14, precision at least 12 of 17.
   if (!fs::exists (test::appPath ("kinematic_eval")))
     GTEST_SKIP () << "kinematic_eval is not built";
   const fs::path clouds = dir_ / "clouds";
-  const auto made = test::runApp ("kinematic_synth", "--preset human --frames 24 --seed 463 --point-cloud 15000 --quiet --output " +
+  const auto made = test::runApp ("kinematic_synth", "--preset human --frames 40 --seed 463 --point-cloud 20000 --quiet --output " +
                                                          clouds.string (), dir_);
   ASSERT_EQ (made.exit_code, 0) << made.err;
-  ASSERT_TRUE (fs::exists (clouds / "frame_0023.pcd"));
+  ASSERT_TRUE (fs::exists (clouds / "frame_0039.pcd"));
   const fs::path out = dir_ / "out";
   const auto run = estimate ("--input " + clouds.string () + " --output " + out.string ());
   ASSERT_EQ (run.exit_code, 0) << run.err;
@@ -264,9 +266,9 @@ TEST_F (KinematicEstimate, PointCloudsAreMeshedAndGiveTheSkeleton)
                                     dir_);
   ASSERT_EQ (scored.exit_code, 0) << scored.err;
   const nlohmann::json score = nlohmann::json::parse (scored.out);
-  EXPECT_LE (score["joint_error_mean"].get<double> (), 1.5);
-  EXPECT_GE (score["recall"].get<double> (), 0.75);
-  EXPECT_GE (score["precision"].get<double> (), 0.75);
+  EXPECT_LE (score["joint_error_mean"].get<double> (), 2.0);
+  EXPECT_GE (score["recall"].get<double> (), 0.85);
+  EXPECT_GE (score["precision"].get<double> (), 0.7);
   EXPECT_LT (score["bone_length_cv"].get<double> (), 0.1);
 }
 
