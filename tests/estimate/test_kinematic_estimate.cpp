@@ -244,7 +244,7 @@ TEST_F (KinematicEstimate, PointCloudsAreMeshedAndGiveTheSkeleton)
   // A human as a capture rig gives it: each frame a cloud of 20,000 points drawn anew on the
   // surface, without normals (seed 463, not used to choose any setting). The bars come from
   // seeds 501-507 of the same kind (doc/point_clouds.md): mean error 0.86-1.65%, recall at
-  // least 12 of 14, precision at least 12 of 17.
+  // least 12 of 14, precision at least 13 of 18.
   if (!fs::exists (test::appPath ("kinematic_eval")))
     GTEST_SKIP () << "kinematic_eval is not built";
   const fs::path clouds = dir_ / "clouds";
