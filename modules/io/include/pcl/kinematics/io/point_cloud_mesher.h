@@ -23,7 +23,7 @@ namespace io {
   * 1. **Normals.** Those of the cloud when it has them (every one finite and non-zero; the
   *    points are then taken as they are). Otherwise the points may first be smoothed by moving
   *    least squares (a quadratic fitted round each point, setSmoothing (); off by default),
-  *    and each point's normal is the least-variance axis of its k nearest neighbours
+  *    then each point's normal is the least-variance axis of its k nearest neighbours
   *    (setNormalNeighbours ()), and the normals are made to agree along the minimum spanning
   *    tree of the neighbour graph weighted by 1 - |n_i . n_j| (Hoppe et al. 1992), starting
   *    outward at the point farthest from the centroid. A body's surface is closed, so that
@@ -46,8 +46,8 @@ public:
   /** \brief Shared pointer to const. */
   using ConstPtr = std::shared_ptr<const PointCloudMesher>;
 
-  /** \brief Default Poisson octree depth: 2^7 = 128 cells across the cloud, about 10,000
-    * vertices on a human-shaped body, the size the pipeline is tuned and timed at. */
+  /** \brief Default Poisson octree depth: 2^7 = 128 cells across the cloud, 11,000-14,000
+    * vertices on the generated human, the size the pipeline is tuned and timed at. */
   static constexpr int kDefaultDepth = 7;
   /** \brief Default neighbour count of the normal estimate. */
   static constexpr int kDefaultNormalNeighbours = 32;
