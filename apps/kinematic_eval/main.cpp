@@ -11,7 +11,7 @@
 #include <app_main.h>
 
 #include <CLI/CLI.hpp>
-#include <Eigen/Geometry>
+#include <pcl/common/common.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -49,11 +49,9 @@ firstFrameDiagonal (const std::string& file)
     return kin::io::loadMesh (file).boundingBoxDiagonal ();
   bool has_normals = false;
   const auto cloud = kin::io::loadPointCloud (file, has_normals);
-  Eigen::AlignedBox3d box;
-  for (const pcl::PointNormal& point : *cloud)
-    if (!std::isnan (point.x) && !std::isnan (point.y) && !std::isnan (point.z))
-      box.extend (Eigen::Vector3d (point.x, point.y, point.z));
-  return box.isEmpty () ? 0.0 : box.diagonal ().norm ();
+  Eigen::Vector4f low, high;
+  pcl::getMinMax3D (*cloud, low, high);  // skips NaN points (the cloud is not dense)
+  return (high - low).head<3> ().cast<double> ().norm ();
 }
 
 /** EVALUATION.md: s is the bounding-box diagonal of the input's first frame; without an input,

@@ -5,7 +5,9 @@
 
 #include <pcl/kinematics/common/exceptions.h>
 #include <pcl/kinematics/common/mesh_topology.h>
+#include <pcl/kinematics/common/statistics.h>
 
+#include <pcl/common/io.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
@@ -16,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <numeric>
 #include <queue>
 #include <thread>
 #include <vector>
@@ -97,19 +100,25 @@ neighbourGraph (const Cloud::ConstPtr& cloud, int k)
   return neighbours;
 }
 
-/** The least-variance axis of the point and its neighbours (unoriented). */
-Eigen::Vector3d
-leastVarianceAxis (const Cloud& cloud, int i, const std::vector<int>& neighbours)
+/** The scatter matrix (unnormalised covariance) of the points \a indices of \a cloud. */
+Eigen::Matrix3d
+scatterOf (const Cloud& cloud, const std::vector<int>& indices)
 {
-  Eigen::Vector3d mean = positionOf (cloud[i]);
-  for (int j : neighbours)
-    mean += positionOf (cloud[j]);
-  mean /= static_cast<double> (neighbours.size () + 1);
-  Eigen::Matrix3d covariance = (positionOf (cloud[i]) - mean) * (positionOf (cloud[i]) - mean).transpose ();
-  for (int j : neighbours)
-    covariance += (positionOf (cloud[j]) - mean) * (positionOf (cloud[j]) - mean).transpose ();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver (covariance);
-  return solver.eigenvectors ().col (0);  // eigenvalues ascend
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero ();
+  for (int i : indices)
+    mean += positionOf (cloud[i]);
+  mean /= static_cast<double> (indices.size ());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero ();
+  for (int i : indices)
+    scatter += (positionOf (cloud[i]) - mean) * (positionOf (cloud[i]) - mean).transpose ();
+  return scatter;
+}
+
+/** The least-variance axis of the points \a patch (unoriented). */
+Eigen::Vector3d
+leastVarianceAxis (const Cloud& cloud, const std::vector<int>& patch)
+{
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (scatterOf (cloud, patch)).eigenvectors ().col (0);  // ascending
 }
 
 /** Hoppe et al. 1992: flips normals so that they agree along the minimum spanning tree of the
@@ -183,8 +192,7 @@ medianNeighbourhoodRadius (const Cloud::ConstPtr& cloud, int k)
     tree.nearestKSearch ((*cloud)[i], k + 1, found, squared_distances);
     radii.push_back (std::sqrt (static_cast<double> (squared_distances.back ())));
   }
-  std::nth_element (radii.begin (), radii.begin () + radii.size () / 2, radii.end ());
-  return radii[radii.size () / 2];
+  return median (std::move (radii));
 }
 
 /** The points moved onto the quadratic surface fitted round each (moving least squares, PCL's
@@ -212,9 +220,12 @@ withEstimatedNormals (const Cloud::ConstPtr& input, int k)
 {
   auto cloud = std::make_shared<Cloud> (*input);
   const Neighbours neighbours = neighbourGraph (input, k);
+  std::vector<int> patch;  // a point and its neighbours, reused from point to point
   for (int i = 0; i < static_cast<int> (cloud->size ()); ++i)
   {
-    const Eigen::Vector3d axis = leastVarianceAxis (*cloud, i, neighbours[i]);
+    patch.assign (1, i);
+    patch.insert (patch.end (), neighbours[i].begin (), neighbours[i].end ());
+    const Eigen::Vector3d axis = leastVarianceAxis (*cloud, patch);
     (*cloud)[i].normal_x = static_cast<float> (axis.x ());
     (*cloud)[i].normal_y = static_cast<float> (axis.y ());
     (*cloud)[i].normal_z = static_cast<float> (axis.z ());
@@ -226,14 +237,9 @@ withEstimatedNormals (const Cloud::ConstPtr& input, int k)
 void
 checkSpansVolume (const Cloud& cloud)
 {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero ();
-  for (const pcl::PointNormal& point : cloud)
-    mean += positionOf (point);
-  mean /= static_cast<double> (cloud.size ());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero ();
-  for (const pcl::PointNormal& point : cloud)
-    covariance += (positionOf (point) - mean) * (positionOf (point) - mean).transpose ();
-  const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (covariance).eigenvalues ();
+  std::vector<int> all (cloud.size ());
+  std::iota (all.begin (), all.end (), 0);
+  const Eigen::Vector3d spread = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (scatterOf (cloud, all)).eigenvalues ();
   if (!(spread (0) > 1e-12 * spread (2)))
     throw KinematicsException ("the cloud's points lie in a plane or on a line: no closed surface can be made of them");
 }
@@ -324,14 +330,7 @@ PointCloudMesher::setInputCloud (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr&
     return;
   }
   auto copy = std::make_shared<Cloud> ();
-  copy->resize (cloud->size ());
-  for (std::size_t i = 0; i < cloud->size (); ++i)
-  {
-    (*copy)[i].x = (*cloud)[i].x;
-    (*copy)[i].y = (*cloud)[i].y;
-    (*copy)[i].z = (*cloud)[i].z;
-    (*copy)[i].normal_x = (*copy)[i].normal_y = (*copy)[i].normal_z = 0.0f;
-  }
+  pcl::copyPointCloud (*cloud, *copy);  // normals 0: estimated in reconstruct ()
   input_ = std::move (copy);
 }
 

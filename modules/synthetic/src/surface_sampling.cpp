@@ -2,10 +2,9 @@
 
 #include <pcl/kinematics/common/exceptions.h>
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <string>
 #include <vector>
@@ -22,13 +21,8 @@ sampleSurfacePoints (const TriangleMesh& mesh, int count, std::uint64_t seed)
   const Vertices& vertices = mesh.vertices ();
   const Faces& faces = mesh.faces ();
   std::vector<double> cumulative_area (static_cast<std::size_t> (faces.rows ()));
-  double total = 0.0;
-  for (Eigen::Index f = 0; f < faces.rows (); ++f)
-  {
-    const Eigen::Vector3d a = vertices.row (faces (f, 0)), b = vertices.row (faces (f, 1)), c = vertices.row (faces (f, 2));
-    total += 0.5 * (b - a).cross (c - a).norm ();
-    cumulative_area[f] = total;
-  }
+  std::partial_sum (mesh.faceAreas ().begin (), mesh.faceAreas ().end (), cumulative_area.begin ());
+  const double total = cumulative_area.empty () ? 0.0 : cumulative_area.back ();
   if (!(total > 0.0))
     throw KinematicsException ("surface sampling: the mesh has no area (no triangles, or only degenerate ones)");
 
