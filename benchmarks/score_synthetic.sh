@@ -3,6 +3,8 @@
 # plus any extra options given) -> kinematic_eval, for six kinds of sequence and seven seeds,
 # then the mean of each kind's figures (doc/kinematics.md's table).
 #   benchmarks/score_synthetic.sh [BUILD_DIR] [WORK_DIR] [-- extra kinematic_estimate options]
+# SEEDS="601 602" and KINDS="human40 octopus40" choose other seeds (the held-out ones are
+# 601-607) or fewer kinds.
 # About 6 minutes on a 2-core machine. WORK_DIR keeps the sequences, so a second run only
 # estimates again.
 set -euo pipefail
@@ -23,8 +25,9 @@ declare -A kinds=(
 )
 results="$work/results.txt"
 : > "$results"
-for kind in human40 human60 human60_noise human60_contact quadruped40 octopus40; do
-  for seed in 501 502 503 504 505 506 507; do
+for kind in ${KINDS:-human40 human60 human60_noise human60_contact quadruped40 octopus40}; do
+  [ -n "${kinds[$kind]:-}" ] || { echo "unknown kind '$kind' (known: ${!kinds[*]})" >&2; exit 2; }
+  for seed in ${SEEDS:-501 502 503 504 505 506 507}; do
     sequence="$work/$kind-$seed"
     [ -f "$sequence/ground_truth.json" ] ||
       "$build/apps/kinematic_synth" --quiet ${kinds[$kind]} --seed "$seed" --output "$sequence" > /dev/null
