@@ -49,6 +49,7 @@ struct Options
   int poisson_depth = io::PointCloudMesher::kDefaultDepth;
   int normal_neighbours = io::PointCloudMesher::kDefaultNormalNeighbours;
   double cloud_smoothing = io::PointCloudMesher::kDefaultSmoothing;
+  double cloud_smoothing_threshold = io::PointCloudMesher::kDefaultSmoothingThreshold;
   // Denoising, before Step I
   int denoise_iterations = SurfaceDenoiser::kDefaultMaxIterations;
   double denoise_roughness = SurfaceDenoiser::kDefaultTargetRoughness;
@@ -62,6 +63,7 @@ struct Options
   double drop_ratio = TopologySegmenter ().getDropRatio ();
   int baseline_window = TopologySegmenter ().getBaselineWindow ();
   bool topology_signature = TopologySegmenter ().getUseTopologySignature ();
+  int max_glitch_frames = TopologySegmenter ().getMaximumGlitchFrames ();
   // Step II
   double leaf_radius = LeafDetector ().getRadius ();
   double leaf_prominence = LeafDetector ().getMinimumProminence ();
@@ -92,12 +94,14 @@ loadInput (const Options& options, apps::ProgressBar& bar, apps::RunReport& repo
     cloud_mesher.setDepth (options.poisson_depth);
     cloud_mesher.setNormalNeighbours (options.normal_neighbours);
     cloud_mesher.setSmoothing (options.cloud_smoothing);
+    cloud_mesher.setSmoothingThreshold (options.cloud_smoothing_threshold);
     auto sequence = std::make_shared<MeshSequence> (io::loadMeshSequence (options.input, cloud_mesher, bar.callback ()));
     report.json ()["input"] = options.input;
     if (io::isPointCloudFile (sequence->source (0)))
       report.json ()["parameters"]["point_cloud_meshing"] = {{"poisson_depth", options.poisson_depth},
                                                              {"normal_neighbours", options.normal_neighbours},
-                                                             {"smoothing", options.cloud_smoothing}};
+                                                             {"smoothing", options.cloud_smoothing},
+                                                             {"smoothing_threshold", options.cloud_smoothing_threshold}};
     return sequence;
   }
   report.beginStage ("generate");
@@ -182,9 +186,17 @@ denoiseInput (const MeshSequence::ConstPtr& sequence, const Options& options, ap
   return result;
 }
 
-std::vector<Interval>
+/** What Step I hands to Step II. */
+struct TopologyResult
+{
+  std::vector<Interval> intervals;
+  std::vector<int> glitch_frames;     ///< frames kept inside an interval whose topology is a glitch
+  std::vector<Eigen::VectorXd> mu;    ///< eq. (1) per frame, reused by Step II
+};
+
+TopologyResult
 runTopology (const MeshSequence::ConstPtr& sequence, const Options& options, apps::ProgressBar& bar,
-             apps::RunReport& report, std::vector<Eigen::VectorXd>& mu)
+             apps::RunReport& report)
 {
   report.beginStage ("topology");
   TopologySegmenter segmenter;
@@ -200,10 +212,12 @@ runTopology (const MeshSequence::ConstPtr& sequence, const Options& options, app
   segmenter.setDropRatio (options.drop_ratio);
   segmenter.setBaselineWindow (options.baseline_window);
   segmenter.setUseTopologySignature (options.topology_signature);
+  segmenter.setMaximumGlitchFrames (options.max_glitch_frames);
   segmenter.setThreads (options.threads);
   segmenter.setProgressCallback (bar.callback ());
-  std::vector<Interval> intervals;
-  segmenter.segment (intervals);
+  TopologyResult result;
+  segmenter.segment (result.intervals);
+  result.glitch_frames = segmenter.getGlitchFrames ();
 
   nlohmann::json& json = report.json ();
   json["parameters"]["topology"] = {
@@ -211,18 +225,24 @@ runTopology (const MeshSequence::ConstPtr& sequence, const Options& options, app
       {"mu_samples", options.mu_samples},     {"geodesic", options.geodesic},
       {"mu_weighting", options.mu_weighting}, {"minimum_drop", options.minimum_drop},
       {"drop_ratio", options.drop_ratio},     {"baseline_window", options.baseline_window},
-      {"topology_signature", options.topology_signature}};
+      {"topology_signature", options.topology_signature}, {"max_glitch_frames", options.max_glitch_frames}};
   json["intervals"] = nlohmann::json::array ();
-  for (const Interval& interval : intervals)
+  for (const Interval& interval : result.intervals)
     json["intervals"].push_back ({interval.begin, interval.end});
   json["correlations"] = segmenter.getCorrelations ();
   json["cut_frames"] = segmenter.getCutFrames ();
-  nlohmann::json signatures = nlohmann::json::array ();
-  for (const TopologySignature& signature : segmenter.getSignatures ())
-    signatures.push_back ({{"components", signature.components}, {"genus", signature.genus}});
-  json["topology_signatures"] = signatures;
-  mu = segmenter.getMu ();
-  return intervals;
+  json["glitch_frames"] = result.glitch_frames;
+  const std::vector<TopologySignature>& signatures = segmenter.getSignatures ();
+  nlohmann::json signature_list = nlohmann::json::array ();
+  for (const TopologySignature& signature : signatures)
+    signature_list.push_back ({{"components", signature.components}, {"genus", signature.genus}});
+  json["topology_signatures"] = signature_list;
+  for (const int f : result.glitch_frames)
+    report.warn ("frame " + std::to_string (f) + " (" + sequence->source (f) + "): " +
+                 std::to_string (signatures[f].components) + " surfaces of genus " + std::to_string (signatures[f].genus) +
+                 ", unlike the frames round it; kept in its interval as a reconstruction glitch (--max-glitch-frames 0 cuts it)");
+  result.mu = segmenter.getMu ();
+  return result;
 }
 
 nlohmann::json
@@ -234,14 +254,14 @@ point (const Eigen::Vector3d& p)
 /** Step II with ARAP constraint weight \a constraint_weight; \a leaf_counts receives the
   * leaves detected in every frame. */
 std::vector<AlignedInterval>
-alignIntervals (const MeshSequence::ConstPtr& sequence, const std::vector<Interval>& intervals,
-                std::vector<Eigen::VectorXd> mu, const Options& options, double constraint_weight,
-                apps::ProgressBar& bar, std::vector<int>& leaf_counts)
+alignIntervals (const MeshSequence::ConstPtr& sequence, const TopologyResult& topology, const Options& options,
+                double constraint_weight, apps::ProgressBar& bar, std::vector<int>& leaf_counts)
 {
   GeodesicAligner aligner;
   aligner.setInputSequence (sequence);
-  aligner.setIntervals (intervals);
-  aligner.setMu (std::move (mu));
+  aligner.setIntervals (topology.intervals);
+  aligner.setGlitchFrames (topology.glitch_frames);
+  aligner.setMu (topology.mu);
   aligner.setLeafRadius (options.leaf_radius);
   aligner.setLeafProminence (options.leaf_prominence);
   aligner.setArapIterations (options.arap_iterations);
@@ -367,9 +387,8 @@ struct Candidate
   * errors show up as joints that do not stay at fixed distances. A sequence that Step II passes
   * through (shared connectivity) does not depend on the weight, so it is run once. */
 void
-runAlignmentAndKinematics (const MeshSequence::ConstPtr& sequence, const std::vector<Interval>& intervals,
-                           const std::vector<Eigen::VectorXd>& mu, const Options& options, apps::ProgressBar& bar,
-                           apps::RunReport& report)
+runAlignmentAndKinematics (const MeshSequence::ConstPtr& sequence, const TopologyResult& topology,
+                           const Options& options, apps::ProgressBar& bar, apps::RunReport& report)
 {
   const std::vector<double> weights = parseConstraintWeights (options.constraint_weight);
   std::optional<Candidate> best;
@@ -380,7 +399,7 @@ runAlignmentAndKinematics (const MeshSequence::ConstPtr& sequence, const std::ve
     Candidate candidate;
     candidate.constraint_weight = weight;
     report.beginStage ("alignment");
-    candidate.aligned = alignIntervals (sequence, intervals, mu, options, weight, bar, candidate.leaf_counts);
+    candidate.aligned = alignIntervals (sequence, topology, options, weight, bar, candidate.leaf_counts);
     const bool deformed = std::any_of (candidate.aligned.begin (), candidate.aligned.end (),
                                        [] (const AlignedInterval& a) { return a.deformed; });
     const bool choosing = weights.size () > 1 && deformed;
@@ -487,10 +506,9 @@ runIntoOutput (const Options& options)
   const MeshSequence::ConstPtr input = loadInput (options, bar, report);
   describeSequence (*input, report);
   const MeshSequence::ConstPtr sequence = denoiseInput (input, options, bar, report);
-  std::vector<Eigen::VectorXd> mu;
-  const std::vector<Interval> intervals = runTopology (sequence, options, bar, report, mu);
+  const TopologyResult topology = runTopology (sequence, options, bar, report);
   if (options.stop_after != "topology")
-    runAlignmentAndKinematics (sequence, intervals, mu, options, bar, report);
+    runAlignmentAndKinematics (sequence, topology, options, bar, report);
   bar.finish ();
 
   const std::string report_path = (std::filesystem::path (options.output) / "report.json").string ();
@@ -558,9 +576,14 @@ main (int argc, char** argv)
           "Neighbours of each point whose plane gives its normal, where the cloud has none")
       ->check (CLI::Range (3, 1000));
   clouds ("--cloud-smoothing", options.cloud_smoothing,
-          "Radius of the moving-least-squares smoothing of a cloud without normals, in normal "
-          "neighbourhoods (0: off); tried on noisy captures, doc/point_clouds.md")
+          "Radius of the moving-least-squares smoothing of a noisy cloud without normals, in normal "
+          "neighbourhoods (0: off; on noisy clouds it raised recall a little and the error more, "
+          "doc/point_clouds.md)")
       ->check (CLI::Range (0.0, 10.0));
+  clouds ("--cloud-smoothing-threshold", options.cloud_smoothing_threshold,
+          "With --cloud-smoothing, clouds whose noise in point spacings (the residual of local "
+          "quadratic fits) exceeds this are smoothed (0: every cloud); clean clouds measure 0.05-0.14")
+      ->check (CLI::NonNegativeNumber);
   const auto denoise = optionIn ("Denoising (before Step I; beyond the paper)");
   denoise ("--denoise-iterations", options.denoise_iterations,
            "Most Taubin smoothing steps per frame for frames rougher than --denoise-roughness (0: off)")
@@ -586,6 +609,10 @@ main (int argc, char** argv)
       ->check (CLI::Range (1, 100000));
   step1 ("--topology-signature", options.topology_signature,
          "Also cut where a frame's components or genus change (beyond the paper)");
+  step1 ("--max-glitch-frames", options.max_glitch_frames,
+         "A topology that lasts at most this many frames between two runs of the same topology (or at "
+         "an end of the sequence) is a reconstruction glitch and cuts nothing (0: every change cuts)")
+      ->check (CLI::NonNegativeNumber);
   const auto step2 = optionIn ("Step II (alignment)");
   step2 ("--leaf-radius", options.leaf_radius,
          "A leaf is the largest mu within this geodesic radius (fraction of sqrt(area))")

@@ -485,6 +485,22 @@ INSTANTIATE_TEST_SUITE_P (Bodies, VaryingConnectivity,
                                              std::make_tuple (std::string ("human"), 315, 0.005),
                                              std::make_tuple (std::string ("quadruped"), 316, 0.005)));
 
+TEST (GeodesicAligner, AGlitchFrameIsNeverTheReference)
+{
+  const synthetic::SyntheticSequence sequence = generate ("quadruped", 405, true);
+  GeodesicAligner aligner;
+  aligner.setInputSequence (window (sequence, 8));
+  aligner.setIntervals ({{0, 2}, {3, 7}});
+  aligner.setGlitchFrames ({1, 5, 4});  // the middles of both intervals, and the next frame of the second
+  std::vector<AlignedInterval> aligned;
+  aligner.align (aligned);
+  ASSERT_EQ (aligned.size (), 2u);
+  EXPECT_EQ (aligned[0].reference_frame, 0);  // nearest the middle, the earlier of two
+  EXPECT_EQ (aligned[1].reference_frame, 6);
+  for (const Leaf& leaf : aligned[1].leaves)
+    EXPECT_EQ (leaf.reference_vertex, leaf.track[3]);
+}
+
 TEST (GeodesicAligner, SharedConnectivityIsPassedThrough)
 {
   const synthetic::SyntheticSequence sequence = generate ("quadruped", 404, true);

@@ -49,6 +49,17 @@ spherePoints (int count, double radius, const Eigen::Vector3d& centre, std::uint
   return points;
 }
 
+/** \a points (on a sphere about the origin) moved along their radii by Gaussian noise of \a sigma. */
+Vertices
+withRadialNoise (Vertices points, double sigma, std::uint64_t seed)
+{
+  std::mt19937 random (static_cast<std::mt19937::result_type> (seed));
+  std::normal_distribution<double> noise (0.0, sigma);
+  for (Eigen::Index i = 0; i < points.rows (); ++i)
+    points.row (i) += noise (random) * points.row (i).normalized ();
+  return points;
+}
+
 TriangleMesh
 meshed (const Vertices& points, const std::function<void (io::PointCloudMesher&)>& configure = {})
 {
@@ -173,18 +184,58 @@ TEST (PointCloudMesher, NormalsOfTheCloudAreUsedAndInwardOnesStillGiveAnOutwardS
 
 TEST (PointCloudMesher, NoisyPointsStillGiveOneClosedSurfaceNearTheTrueOne)
 {
-  Vertices points = spherePoints (10000, 1.0, Eigen::Vector3d::Zero (), 9);
-  std::mt19937 random (9);
-  std::normal_distribution<double> noise (0.0, 0.01);
-  for (Eigen::Index i = 0; i < points.rows (); ++i)
-    points.row (i) *= 1.0 + noise (random);
-  for (const double smoothing : {0.0, 1.0})
+  const Vertices points = withRadialNoise (spherePoints (10000, 1.0, Eigen::Vector3d::Zero (), 9), 0.01, 9);
+  for (const bool smoothed : {false, true})
   {
-    const TriangleMesh mesh = meshed (points, [smoothing] (io::PointCloudMesher& m) { m.setSmoothing (smoothing); });
-    ASSERT_EQ (mesh.topology ().componentCount (), 1) << "smoothing " << smoothing;
-    EXPECT_EQ (mesh.topology ().componentGenus ()[0], 0) << "smoothing " << smoothing;
-    EXPECT_LT (largestSphereDeviation (mesh, 1.0), 0.02) << "smoothing " << smoothing;
+    const TriangleMesh mesh = meshed (points, [smoothed] (io::PointCloudMesher& m) {
+      m.setSmoothing (smoothed ? 1.0 : 0.0);
+      m.setSmoothingThreshold (0.0);  // whatever the cloud measures
+    });
+    ASSERT_EQ (mesh.topology ().componentCount (), 1) << "smoothed " << smoothed;
+    EXPECT_EQ (mesh.topology ().componentGenus ()[0], 0) << "smoothed " << smoothed;
+    EXPECT_LT (largestSphereDeviation (mesh, 1.0), 0.02) << "smoothed " << smoothed;
   }
+}
+
+TEST (PointCloudMesher, RoughnessMeasuresNoiseInPointSpacingsNotCurvature)
+{
+  const auto roughness = [] (const Vertices& points) {
+    io::PointCloudMesher mesher;
+    mesher.setInputCloud (io::toPointCloud (points));
+    return mesher.computeRoughness ();
+  };
+  // A sphere of 10,000 points and a thin torus of as many (tube radius 0.15, about 8 point
+  // spacings) are smooth; noise of one point spacing along the normals is not.
+  const Vertices sphere = spherePoints (10000, 1.0, Eigen::Vector3d::Zero (), 31);
+  const Vertices torus = synthetic::sampleSurfacePoints (synthetic::makeTorus (1.0, 0.15, 96, 24), 10000, 32);
+  const double spacing = std::sqrt (4.0 * M_PI / 10000.0);
+  const double clean = roughness (sphere), thin = roughness (torus);
+  const Vertices rough = withRadialNoise (sphere, spacing, 33);
+  const double noisy = roughness (rough);
+  EXPECT_LT (clean, 0.15);
+  EXPECT_LT (thin, 0.15);
+  EXPECT_GT (noisy, 0.6);
+  EXPECT_LT (noisy, 1.5);
+  EXPECT_GT (noisy, 4.0 * std::max (clean, thin));
+  // In units of the spacing, so the same at any scale.
+  EXPECT_NEAR (roughness (100.0 * rough), noisy, 1e-4 * noisy);
+}
+
+TEST (PointCloudMesher, OnlyCloudsMeasuredNoisyAreSmoothed)
+{
+  const Vertices clean = spherePoints (6000, 1.0, Eigen::Vector3d::Zero (), 41);
+  const Vertices noisy = withRadialNoise (clean, std::sqrt (4.0 * M_PI / 6000.0), 42);
+  const auto never = [] (io::PointCloudMesher& m) { m.setSmoothing (0.0); };
+  const auto when_noisy = [] (io::PointCloudMesher& m) { m.setSmoothing (1.0); };
+  const auto always = [] (io::PointCloudMesher& m) {
+    m.setSmoothing (1.0);
+    m.setSmoothingThreshold (0.0);
+  };
+  EXPECT_EQ (meshed (clean).vertices (), meshed (clean, never).vertices ());  // off by default
+  EXPECT_EQ (meshed (clean, when_noisy).vertices (), meshed (clean, never).vertices ());
+  EXPECT_NE (meshed (clean, always).vertices (), meshed (clean, never).vertices ());
+  EXPECT_EQ (meshed (noisy, when_noisy).vertices (), meshed (noisy, always).vertices ());
+  EXPECT_NE (meshed (noisy, when_noisy).vertices (), meshed (noisy, never).vertices ());
 }
 
 TEST (PointCloudMesher, SmallPiecesAreDroppedAndLargeOnesKept)
@@ -256,6 +307,8 @@ TEST (PointCloudMesher, BadCloudsAndSettingsAreRejected)
   EXPECT_THROW (mesher.setMinimumComponentShare (std::nan ("")), KinematicsException);
   EXPECT_THROW (mesher.setSmoothing (-1.0), KinematicsException);
   EXPECT_THROW (mesher.setSmoothing (std::nan ("")), KinematicsException);
+  EXPECT_THROW (mesher.setSmoothingThreshold (-0.1), KinematicsException);
+  EXPECT_THROW (mesher.setSmoothingThreshold (std::numeric_limits<double>::infinity ()), KinematicsException);
   EXPECT_EQ (mesher.getDepth (), io::PointCloudMesher::kDefaultDepth);  // unchanged by the rejected values
 }
 

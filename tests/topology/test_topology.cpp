@@ -98,6 +98,75 @@ TEST (TopologySegmenter, CutsWhereTheGenusChangesAndChangesBack)
   }
 }
 
+TEST (TopologySegmenter, AOneFrameTopologyBetweenTwoOfTheSameIsAGlitchNotACut)
+{
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequenceWithTorusSpan (30, 12, 13));
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 29}}));  // neither rule cuts: mu jumps there too
+  EXPECT_EQ (segmenter.getGlitchFrames (), (std::vector<int>{12}));
+
+  segmenter.setMaximumGlitchFrames (0);  // the paper's definition: every change cuts
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 12}, {13, 29}}));
+  EXPECT_TRUE (segmenter.getGlitchFrames ().empty ());
+}
+
+TEST (TopologySegmenter, GlitchesAreAsLongAsAllowedAndMayEndTheSequence)
+{
+  TopologySegmenter segmenter;
+  std::vector<Interval> intervals;
+  segmenter.setInputSequence (sequenceWithTorusSpan (30, 12, 14));
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 13}, {14, 29}}));  // two frames: a change
+  segmenter.setMaximumGlitchFrames (2);
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 29}}));
+  EXPECT_EQ (segmenter.getGlitchFrames (), (std::vector<int>{12, 13}));
+
+  segmenter.setMaximumGlitchFrames (1);
+  for (const auto& [span, glitch] : {std::pair{Interval{0, 1}, 0}, std::pair{Interval{29, 30}, 29}})
+  {
+    segmenter.setInputSequence (sequenceWithTorusSpan (30, span.begin, span.end));
+    segmenter.segment (intervals);
+    EXPECT_EQ (intervals, (std::vector<Interval>{{0, 29}})) << "glitch at " << glitch;
+    EXPECT_EQ (segmenter.getGlitchFrames (), (std::vector<int>{glitch}));
+  }
+}
+
+TEST (TopologySegmenter, AOneFrameTopologyBetweenTwoOthersIsAChange)
+{
+  // An ellipsoid, one frame of a torus, then two ellipsoids apart: three topologies, two cuts.
+  std::mt19937 rng (3);
+  auto sequence = std::make_shared<MeshSequence> ();
+  for (int f = 0; f < 30; ++f)
+  {
+    if (f == 12)
+    {
+      sequence->addFrame (wobblingTorus (f));
+      continue;
+    }
+    const TriangleMesh one = breathingEllipsoid (f, rng, 3);
+    if (f < 12)
+    {
+      sequence->addFrame (one);
+      continue;
+    }
+    Vertices vertices (2 * one.vertexCount (), 3);
+    vertices << one.vertices (), one.vertices ().rowwise () + Eigen::RowVector3d (6.0, 0.0, 0.0);
+    Faces faces (2 * one.faceCount (), 3);
+    faces << one.faces (), one.faces ().array () + one.vertexCount ();
+    sequence->addFrame (TriangleMesh (std::move (vertices), std::move (faces)));
+  }
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequence);
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 12}, {13, 29}}));
+  EXPECT_TRUE (segmenter.getGlitchFrames ().empty ());
+}
+
 TEST (TopologySegmenter, AThrowingProgressCallbackCancelsAndReachesTheCaller)
 {
   // The callback runs on the worker threads: its exception must come back to the caller, not

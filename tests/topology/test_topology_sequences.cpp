@@ -94,8 +94,16 @@ TEST (TopologySegmenterSequences, TheTimeVaryingCapturesCutWhereTheirGenusChange
   EXPECT_TRUE (cutFrames (io::loadMeshSequence ((data_dir / "mitch").string ())).empty ());
   // thomas' reconstruction gains a second handle in frames 1-3 and 7-9 (genus 1 -> 2 -> 1),
   // which the mu histograms barely see: the signature rule cuts there, the mu rule alone not.
+  // Frame 0 alone before the first change would be an interval of one frame: a glitch, so the
+  // first interval is 0-3.
   const MeshSequence thomas = io::loadMeshSequence ((data_dir / "thomas").string ());
-  EXPECT_EQ (cutFrames (thomas), (std::vector<int>{1, 4, 7}));
+  EXPECT_EQ (cutFrames (thomas), (std::vector<int>{4, 7}));
+  TopologySegmenter every_change;
+  every_change.setMaximumGlitchFrames (0);
+  every_change.setInputSequence (std::make_shared<MeshSequence> (thomas));
+  std::vector<Interval> cut_everywhere;
+  every_change.segment (cut_everywhere);
+  EXPECT_EQ (every_change.getCutFrames (), (std::vector<int>{1, 4, 7}));
   TopologySegmenter mu_only;
   mu_only.setUseTopologySignature (false);
   mu_only.setInputSequence (std::make_shared<MeshSequence> (thomas));

@@ -159,6 +159,22 @@ frameName (int f)
   return "frame " + std::to_string (f);
 }
 
+/** The frame of \a interval nearest its middle (the earlier of two) that is not one of \a glitches:
+  * the reference from which the interval's frames are all about as far in time. */
+int
+referenceFrame (const Interval& interval, const std::vector<int>& glitches)
+{
+  const int middle = interval.begin + (interval.size () - 1) / 2;
+  const auto usable = [&] (int f) {
+    return interval.contains (f) && std::find (glitches.begin (), glitches.end (), f) == glitches.end ();
+  };
+  for (int offset = 0; offset < interval.size (); ++offset)
+    for (const int f : {middle - offset, middle + offset})
+      if (usable (f))
+        return f;
+  return middle;  // every frame a glitch: cannot happen with Step I's glitches, which lie beside lasting runs
+}
+
 }  // namespace
 
 void
@@ -253,7 +269,7 @@ GeodesicAligner::alignInterval (const Interval& interval, AlignedInterval& resul
   result = AlignedInterval ();
   result.interval = interval;
   result.input = sequence_;
-  result.reference_frame = interval.begin + (interval.size () - 1) / 2;
+  result.reference_frame = referenceFrame (interval, glitch_frames_);
   const int reference_offset = result.reference_frame - interval.begin;
 
   // Eq. (3) from the first frame: its strict leaves start the tracks, relaxed candidates

@@ -100,14 +100,21 @@ neighbourGraph (const Cloud::ConstPtr& cloud, int k)
   return neighbours;
 }
 
-/** The scatter matrix (unnormalised covariance) of the points \a indices of \a cloud. */
-Eigen::Matrix3d
-scatterOf (const Cloud& cloud, const std::vector<int>& indices)
+/** The centroid of the points \a indices of \a cloud. */
+Eigen::Vector3d
+centroidOf (const Cloud& cloud, const std::vector<int>& indices)
 {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero ();
   for (int i : indices)
     mean += positionOf (cloud[i]);
-  mean /= static_cast<double> (indices.size ());
+  return mean / static_cast<double> (indices.size ());
+}
+
+/** The scatter matrix (unnormalised covariance) of the points \a indices of \a cloud. */
+Eigen::Matrix3d
+scatterOf (const Cloud& cloud, const std::vector<int>& indices)
+{
+  const Eigen::Vector3d mean = centroidOf (cloud, indices);
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero ();
   for (int i : indices)
     scatter += (positionOf (cloud[i]) - mean) * (positionOf (cloud[i]) - mean).transpose ();
@@ -177,22 +184,56 @@ orientAlongSpanningTree (Cloud& cloud, const Neighbours& neighbours)
   }
 }
 
-/** The median over the points of the distance to the k-th nearest neighbour: the radius of a
-  * normal estimate's neighbourhood (every 50th point is enough for a median). */
+/** The RMS distance of the points \a patch from the quadratic height field fitted to them over
+  * their least-variance plane: what a smooth surface does not explain (its curvature is in the
+  * quadratic), so measurement noise along the normals. */
 double
-medianNeighbourhoodRadius (const Cloud::ConstPtr& cloud, int k)
+quadraticFitResidual (const Cloud& cloud, const std::vector<int>& patch)
+{
+  const Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (scatterOf (cloud, patch)).eigenvectors ();
+  const Eigen::Vector3d mean = centroidOf (cloud, patch);
+  const Eigen::Index n = static_cast<Eigen::Index> (patch.size ());
+  Eigen::MatrixXd basis (n, 6);
+  Eigen::VectorXd height (n);
+  for (Eigen::Index r = 0; r < n; ++r)
+  {
+    const Eigen::Vector3d local = axes.transpose () * (positionOf (cloud[patch[r]]) - mean);
+    const double u = local.z (), v = local.y ();  // eigenvalues ascend: x is the normal
+    basis.row (r) << 1.0, u, v, u * u, u * v, v * v;
+    height (r) = local.x ();
+  }
+  const Eigen::VectorXd coefficients = basis.colPivHouseholderQr ().solve (height);
+  return std::sqrt ((basis * coefficients - height).squaredNorm () / static_cast<double> (n));
+}
+
+/** What the neighbourhoods of a cloud's points tell (every 20th point is enough for medians). */
+struct NeighbourhoodStatistics
+{
+  double radius = 0.0;     ///< median distance to the k-th nearest point: a normal estimate's reach
+  double roughness = 0.0;  ///< median quadraticFitResidual () over the k nearest, over the median spacing
+                           ///< (0 when all points coincide)
+};
+
+NeighbourhoodStatistics
+neighbourhoodStatistics (const Cloud::ConstPtr& cloud, int k)
 {
   pcl::KdTreeFLANN<pcl::PointNormal> tree;
   tree.setInputCloud (cloud);
   std::vector<int> found;
   std::vector<float> squared_distances;
-  std::vector<double> radii;
-  for (std::size_t i = 0; i < cloud->size (); i += 50)
+  std::vector<double> radii, residuals, spacings;
+  for (std::size_t i = 0; i < cloud->size (); i += 20)
   {
     tree.nearestKSearch ((*cloud)[i], k + 1, found, squared_distances);
     radii.push_back (std::sqrt (static_cast<double> (squared_distances.back ())));
+    // The nearest point apart: a merged capture may hold a point twice.
+    const auto apart = std::upper_bound (squared_distances.begin (), squared_distances.end (), 0.0f);
+    if (apart != squared_distances.end ())
+      spacings.push_back (std::sqrt (static_cast<double> (*apart)));
+    residuals.push_back (quadraticFitResidual (*cloud, found));
   }
-  return median (std::move (radii));
+  const double spacing = spacings.empty () ? 0.0 : median (std::move (spacings));
+  return {median (std::move (radii)), spacing > 0.0 ? median (std::move (residuals)) / spacing : 0.0};
 }
 
 /** The points moved onto the quadratic surface fitted round each (moving least squares, PCL's
@@ -319,6 +360,22 @@ largePiecesOutward (const TriangleMesh& mesh, double share)
   return TriangleMesh (std::move (kept_vertices), std::move (out_faces));
 }
 
+/** The input's measured points (measuredPoints ()), checked to be enough for a normal estimate
+  * with \a k neighbours and to span a volume. */
+Cloud::ConstPtr
+checkedMeasuredPoints (const Cloud::ConstPtr& input, int k)
+{
+  if (!input)
+    throw KinematicsException ("PointCloudMesher: no input cloud (call setInputCloud first)");
+  Cloud::ConstPtr points = measuredPoints (input);
+  if (static_cast<int> (points->size ()) <= k)
+    throw KinematicsException ("the cloud has " + std::to_string (points->size ()) + " points that are not NaN (of " +
+                               std::to_string (input->size ()) + "); meshing needs more than " + std::to_string (k) +
+                               " (the normal estimate's neighbours)");
+  checkSpansVolume (*points);
+  return points;
+}
+
 }  // namespace
 
 void
@@ -365,6 +422,14 @@ PointCloudMesher::setSmoothing (double radius)
 }
 
 void
+PointCloudMesher::setSmoothingThreshold (double roughness)
+{
+  if (!(roughness >= 0.0 && std::isfinite (roughness)))
+    throw KinematicsException ("the smoothing threshold must be a roughness >= 0, got " + std::to_string (roughness));
+  smoothing_threshold_ = roughness;
+}
+
+void
 PointCloudMesher::setMinimumComponentShare (double share)
 {
   if (!(share >= 0.0 && share <= 1.0))
@@ -372,25 +437,26 @@ PointCloudMesher::setMinimumComponentShare (double share)
   minimum_component_share_ = share;
 }
 
+double
+PointCloudMesher::computeRoughness () const
+{
+  return neighbourhoodStatistics (checkedMeasuredPoints (input_, normal_neighbours_), normal_neighbours_).roughness;
+}
+
 void
 PointCloudMesher::reconstruct (TriangleMesh& mesh) const
 {
-  if (!input_)
-    throw KinematicsException ("PointCloudMesher: no input cloud (call setInputCloud first)");
-  const Cloud::ConstPtr points = measuredPoints (input_);
-  if (static_cast<int> (points->size ()) <= normal_neighbours_)
-    throw KinematicsException ("the cloud has " + std::to_string (points->size ()) + " points that are not NaN (of " +
-                               std::to_string (input_->size ()) + "); meshing needs more than " +
-                               std::to_string (normal_neighbours_) + " (the normal estimate's neighbours)");
-  checkSpansVolume (*points);
+  const Cloud::ConstPtr points = checkedMeasuredPoints (input_, normal_neighbours_);
   Cloud::ConstPtr oriented;
   if (hasUsableNormals (*points))
     oriented = points;
   else
   {
-    const Cloud::ConstPtr smoothed =
-        smoothing_ > 0.0 ? smoothedByMovingLeastSquares (points, smoothing_ * medianNeighbourhoodRadius (points, normal_neighbours_))
-                         : points;
+    Cloud::ConstPtr smoothed = points;
+    if (smoothing_ > 0.0)
+      if (const NeighbourhoodStatistics measured = neighbourhoodStatistics (points, normal_neighbours_);
+          measured.roughness > smoothing_threshold_)
+        smoothed = smoothedByMovingLeastSquares (points, smoothing_ * measured.radius);
     oriented = withEstimatedNormals (smoothed, normal_neighbours_);
   }
   mesh = largePiecesOutward (poissonSurface (oriented, depth_), minimum_component_share_);

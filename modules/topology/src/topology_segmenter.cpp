@@ -15,6 +15,59 @@ namespace {
 /** Two spikes closer than this are one topology change seen over two frame pairs. */
 constexpr int kSuppressionRadius = 2;
 
+/** Frames begin..end-1 of one topology, and (for a glitch) the topology beside them. */
+struct SignatureRun
+{
+  int begin = 0;
+  int end = 0;
+  TopologySignature beside;
+};
+
+/** The glitches of TopologySegmenter's class comment: runs of at most \a max_frames frames
+  * between two longer runs of one signature, or at an end of the sequence beside a longer run. */
+std::vector<SignatureRun>
+glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
+{
+  std::vector<SignatureRun> runs;
+  for (int f = 0; f < static_cast<int> (signatures.size ()); ++f)
+    if (runs.empty () || !(signatures[f] == signatures[runs.back ().begin]))
+      runs.push_back ({f, f + 1, {}});
+    else
+      runs.back ().end = f + 1;
+  const auto lasting = [&] (int r) { return runs[r].end - runs[r].begin > max_frames; };
+  std::vector<SignatureRun> glitches;
+  const int count = static_cast<int> (runs.size ());
+  for (int r = 0; r < count; ++r)
+  {
+    if (lasting (r))
+      continue;
+    const bool first = r == 0, last = r + 1 == count;
+    const bool lasting_before = !first && lasting (r - 1), lasting_after = !last && lasting (r + 1);
+    const auto topologyOf = [&] (int run) { return signatures[runs[run].begin]; };
+    if (lasting_before && lasting_after && topologyOf (r - 1) == topologyOf (r + 1))
+      glitches.push_back ({runs[r].begin, runs[r].end, topologyOf (r - 1)});
+    else if (first && lasting_after)
+      glitches.push_back ({runs[r].begin, runs[r].end, topologyOf (r + 1)});
+    else if (last && lasting_before)
+      glitches.push_back ({runs[r].begin, runs[r].end, topologyOf (r - 1)});
+  }
+  return glitches;
+}
+
+/** The frames whose signature differs from the previous frame's, each frame of \a glitches
+  * read as the topology beside it. */
+std::vector<int>
+signatureCuts (std::vector<TopologySignature> signatures, const std::vector<SignatureRun>& glitches)
+{
+  for (const SignatureRun& run : glitches)
+    std::fill (signatures.begin () + run.begin, signatures.begin () + run.end, run.beside);
+  std::vector<int> cuts;
+  for (std::size_t f = 1; f < signatures.size (); ++f)
+    if (!(signatures[f] == signatures[f - 1]))
+      cuts.push_back (static_cast<int> (f));
+  return cuts;
+}
+
 TopologySignature
 signatureOf (const TriangleMesh& mesh, double minimum_area_share)
 {
@@ -42,9 +95,10 @@ TopologySegmenter::validateSettings () const
   if (bins_ < 2)
     throw KinematicsException ("the mu histogram needs at least 2 bins, got " + std::to_string (bins_));
   if (minimum_drop_ < 0.0 || drop_ratio_ < 1.0 || baseline_window_ < 1 ||
-      minimum_component_area_ < 0.0 || minimum_component_area_ > 1.0)
+      minimum_component_area_ < 0.0 || minimum_component_area_ > 1.0 || maximum_glitch_frames_ < 0)
     throw KinematicsException ("invalid cut rule: minimum drop must be >= 0, drop ratio >= 1, "
-                               "baseline window >= 1 and minimum component area in [0, 1]");
+                               "baseline window >= 1, minimum component area in [0, 1] and maximum "
+                               "glitch frames >= 0");
   for (int f = 0; f < sequence_->size (); ++f)
     if ((*sequence_)[f].empty () || (*sequence_)[f].faceCount () == 0)
       throw KinematicsException ("the mesh has no vertices or no faces", sequence_->source (f), f);
@@ -117,16 +171,6 @@ TopologySegmenter::findMuCuts () const
   return cuts;
 }
 
-std::vector<int>
-TopologySegmenter::findSignatureCuts () const
-{
-  std::vector<int> cuts;
-  for (std::size_t f = 1; f < signatures_.size (); ++f)
-    if (!(signatures_[f] == signatures_[f - 1]))
-      cuts.push_back (static_cast<int> (f));
-  return cuts;
-}
-
 void
 TopologySegmenter::segment (std::vector<Interval>& intervals)
 {
@@ -139,17 +183,25 @@ TopologySegmenter::segment (std::vector<Interval>& intervals)
   for (const TriangleMesh& frame : sequence_->frames ())
     signatures_.push_back (signatureOf (frame, minimum_component_area_));
 
-  // The signature is exact where it fires; a mu spike within two frames of it is the same
-  // event seen through mu, and is not cut again.
-  std::vector<int> cuts = use_signature_ ? findSignatureCuts () : std::vector<int> ();
-  const std::size_t signature_cuts = cuts.size ();
+  const std::vector<SignatureRun> glitches =
+      use_signature_ ? glitchRuns (signatures_, maximum_glitch_frames_) : std::vector<SignatureRun> ();
+  glitch_frames_.clear ();
+  for (const SignatureRun& run : glitches)
+    for (int f = run.begin; f < run.end; ++f)
+      glitch_frames_.push_back (f);
+
+  // The signature is exact where it fires; a mu spike within two frames of it, or of a glitch,
+  // is the same event seen through mu, and is not cut again.
+  std::vector<int> cuts = use_signature_ ? signatureCuts (signatures_, glitches) : std::vector<int> ();
+  std::vector<int> events (cuts);
+  events.insert (events.end (), glitch_frames_.begin (), glitch_frames_.end ());
   // Two frames with the same triangles are one surface in two poses: whatever mu does between
   // them (a large pose change between a rig's test poses), their topology is the same.
   const MeshSequence& sequence = *sequence_;
   for (int mu_cut : findMuCuts ())
   {
-    const bool same_event = std::any_of (cuts.begin (), cuts.begin () + signature_cuts, [&] (int cut) {
-      return std::abs (cut - mu_cut) <= kSuppressionRadius;
+    const bool same_event = std::any_of (events.begin (), events.end (), [&] (int event) {
+      return std::abs (event - mu_cut) <= kSuppressionRadius;
     });
     if (!same_event && !sequence[mu_cut].sharesConnectivityWith (sequence[mu_cut - 1]))
       cuts.push_back (mu_cut);

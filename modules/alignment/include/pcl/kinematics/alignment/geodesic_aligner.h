@@ -85,6 +85,7 @@ constexpr double kDefaultRefinementRelaxation = 1.0;
   * pcl::kinematics::GeodesicAligner aligner;
   * aligner.setInputSequence (sequence);
   * aligner.setIntervals (intervals);
+  * aligner.setGlitchFrames (segmenter.getGlitchFrames ());  // Step I's glitches are no reference
   * aligner.setMu (segmenter.getMu ());   // optional: reuse Step I's mu
   * std::vector<pcl::kinematics::AlignedInterval> aligned;
   * aligner.align (aligned);
@@ -113,6 +114,16 @@ public:
   /** \brief The intervals. */
   const std::vector<Interval>&
   getIntervals () const { return intervals_; }
+
+  /** \brief Frames whose topology is a glitch inside their interval
+    * (TopologySegmenter::getGlitchFrames ()): never an interval's reference, which is the
+    * frame nearest the interval's middle that is not one (default: none). */
+  void
+  setGlitchFrames (std::vector<int> frames) { glitch_frames_ = std::move (frames); }
+
+  /** \brief Frames that are never a reference. */
+  const std::vector<int>&
+  getGlitchFrames () const { return glitch_frames_; }
 
   /** \brief Sets mu of every frame (Eq. 1, e.g. TopologySegmenter::getMu ()); empty (default):
     * computed with getMuFunction ().
@@ -346,6 +357,7 @@ private:
 
   MeshSequence::ConstPtr sequence_;
   std::vector<Interval> intervals_;
+  std::vector<int> glitch_frames_;
   std::vector<Eigen::VectorXd> mu_;
   MuFunction mu_function_;
   LeafDetector detector_;

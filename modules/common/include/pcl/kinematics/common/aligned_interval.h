@@ -33,7 +33,8 @@ struct AlignedInterval
 
   /** \brief The frames of the input sequence this covers. */
   Interval interval;
-  /** \brief Input frame whose mesh is the reference (the middle of the interval, section 5.3). */
+  /** \brief Input frame whose mesh is the reference (the middle of the interval, section 5.3, or
+    * the frame nearest it that is not a topology glitch, GeodesicAligner::setGlitchFrames ()). */
   int reference_frame = 0;
   /** \brief frames[i]: the reference mesh at its position in input frame interval.begin + i;
     * all frames share the reference topology (frames.sharesConnectivity () is true).

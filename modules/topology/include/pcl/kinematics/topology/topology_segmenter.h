@@ -53,6 +53,14 @@ struct TopologySignature
   * holes (boundary loops) are left out, so the reconstruction glitches that the paper's mu is
   * meant to ignore are ignored here too.
   *
+  * Glitch frames (beyond the paper). A topology that holds for at most
+  * getMaximumGlitchFrames () frames and gives way to the same topology before and after (or,
+  * at either end of the sequence, to that of the frames beside it) is a reconstruction glitch:
+  * Poisson's handles through a noisy point cloud, a limb fused to the body in one frame. An
+  * interval that short shows no motion for Steps II and III, and cutting it off splits the
+  * interval round it in two, so no cut is made there, by either rule; the frames stay in the
+  * surrounding interval (getGlitchFrames ()), and Step II does not take one as its reference.
+  *
   * \code
   * pcl::kinematics::TopologySegmenter segmenter;
   * segmenter.setInputSequence (sequence);
@@ -124,6 +132,15 @@ public:
   bool
   getUseTopologySignature () const { return use_signature_; }
 
+  /** \brief Longest run of frames whose TopologySignature is a glitch (see the class; default
+    * 1, 0: every change cuts, the paper's definition). Needs the signature rule. */
+  void
+  setMaximumGlitchFrames (int frames) { maximum_glitch_frames_ = frames; }
+
+  /** \brief Longest run of frames whose TopologySignature is a glitch. */
+  int
+  getMaximumGlitchFrames () const { return maximum_glitch_frames_; }
+
   /** \brief Smallest share of a frame's area that a component needs to count in its
     * TopologySignature (default 0.01).
     */
@@ -170,6 +187,10 @@ public:
   const std::vector<TopologySignature>&
   getSignatures () const { return signatures_; }
 
+  /** \brief Frames that segment() kept inside an interval as glitches (see the class), ascending. */
+  const std::vector<int>&
+  getGlitchFrames () const { return glitch_frames_; }
+
   /** \brief Frames at which segment() started a new interval (all but the first interval). */
   std::vector<int>
   getCutFrames () const;
@@ -181,8 +202,6 @@ private:
   computeFrameHistograms ();
   std::vector<int>
   findMuCuts () const;
-  std::vector<int>
-  findSignatureCuts () const;
 
   MeshSequence::ConstPtr sequence_;
   int bins_ = 100;
@@ -191,6 +210,7 @@ private:
   double drop_ratio_ = 5.0;
   int baseline_window_ = 10;
   bool use_signature_ = true;
+  int maximum_glitch_frames_ = 1;
   double minimum_component_area_ = 0.01;
   int threads_ = 0;
   ProgressCallback progress_;
@@ -199,6 +219,7 @@ private:
   std::vector<Eigen::VectorXd> histograms_;
   std::vector<Eigen::VectorXd> mu_;
   std::vector<TopologySignature> signatures_;
+  std::vector<int> glitch_frames_;
   std::vector<Interval> intervals_;
 };
 
