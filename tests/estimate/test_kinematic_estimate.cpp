@@ -114,10 +114,14 @@ TEST_F (KinematicEstimate, StrayVerticesAndSurfacesAreReportedPerFrame)
   for (const auto& warning : report["warnings"])
     if (warning.get<std::string> ().rfind ("frame 3 ", 0) == 0)
       frame_3.push_back (warning.get<std::string> ());
-  ASSERT_EQ (frame_3.size (), 2u) << report["warnings"].dump ();
+  ASSERT_EQ (frame_3.size (), 3u) << report["warnings"].dump ();
   EXPECT_THAT (frame_3[0], HasSubstr ("frame_0003.ply"));
   EXPECT_THAT (frame_3[0], HasSubstr ("2 connected surfaces"));
   EXPECT_THAT (frame_3[1], HasSubstr ("2 vertices belong to no triangle"));
+  // The tetrahedron, in one frame only, is a glitch of Step I: no interval of its own.
+  EXPECT_THAT (frame_3[2], HasSubstr ("2 surfaces of genus 0, unlike the frames round it"));
+  EXPECT_EQ (report["glitch_frames"], nlohmann::json::array ({3}));
+  EXPECT_EQ (report["intervals"].size (), 1u);
 }
 
 // Noise along the normals (a depth camera's) is measured and smoothed before Step I; clean
