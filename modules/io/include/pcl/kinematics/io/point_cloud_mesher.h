@@ -125,7 +125,8 @@ public:
   /** \brief The input cloud's measurement noise in units of its point spacing: the median over
     * its points of the RMS distance of each point's setNormalNeighbours () nearest from the
     * quadratic fitted to them (a smooth surface's curvature is in the quadratic, noise along
-    * the normals is not), over the median distance to the nearest point. NaN points skipped.
+    * the normals is not), over the median distance to the nearest point. NaN points skipped;
+    * 0 with fewer than 6 neighbours, through which a quadratic passes exactly.
     * \throws KinematicsException as reconstruct () does for a cloud too small to measure. */
   double
   computeRoughness () const;
