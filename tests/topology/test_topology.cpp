@@ -135,6 +135,21 @@ TEST (TopologySegmenter, GlitchesAreAsLongAsAllowedAndMayEndTheSequence)
   }
 }
 
+TEST (TopologySegmenter, ShortRunsInARowBetweenTwoOfTheSameTopologyAreGlitchesToo)
+{
+  // A torus in frames 12 and 14 of an ellipsoid: every run from 12 to 14 is one frame long.
+  std::mt19937 rng (5);
+  auto sequence = std::make_shared<MeshSequence> ();
+  for (int f = 0; f < 30; ++f)
+    sequence->addFrame (f == 12 || f == 14 ? wobblingTorus (f) : breathingEllipsoid (f, rng, 3));
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequence);
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 29}}));
+  EXPECT_EQ (segmenter.getGlitchFrames (), (std::vector<int>{12, 14}));
+}
+
 TEST (TopologySegmenter, AOneFrameTopologyBetweenTwoOthersIsAChange)
 {
   // An ellipsoid, one frame of a torus, then two ellipsoids apart: three topologies, two cuts.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 
 namespace pcl {
 namespace kinematics {
@@ -23,8 +24,10 @@ struct SignatureRun
   TopologySignature beside;
 };
 
-/** The glitches of TopologySegmenter's class comment: runs of at most \a max_frames frames
-  * between two longer runs of one signature, or at an end of the sequence beside a longer run. */
+/** The glitches of TopologySegmenter's class comment: runs of at most \a max_frames frames of one
+  * signature whose stretch of such short runs lies between two longer runs of one signature, or
+  * at an end of the sequence beside a longer run. A stretch may hold several short runs (a
+  * handle that opens and closes in two frames a few frames apart), each a glitch. */
 std::vector<SignatureRun>
 glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
 {
@@ -34,22 +37,33 @@ glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
       runs.push_back ({f, f + 1, {}});
     else
       runs.back ().end = f + 1;
-  const auto lasting = [&] (int r) { return runs[r].end - runs[r].begin > max_frames; };
-  std::vector<SignatureRun> glitches;
   const int count = static_cast<int> (runs.size ());
-  for (int r = 0; r < count; ++r)
+  const auto lasting = [&] (int r) { return runs[r].end - runs[r].begin > max_frames; };
+  const auto topologyOf = [&] (int r) { return signatures[runs[r].begin]; };
+  std::vector<SignatureRun> glitches;
+  for (int first = 0; first < count;)
   {
-    if (lasting (r))
+    if (lasting (first))
+    {
+      ++first;
       continue;
-    const bool first = r == 0, last = r + 1 == count;
-    const bool lasting_before = !first && lasting (r - 1), lasting_after = !last && lasting (r + 1);
-    const auto topologyOf = [&] (int run) { return signatures[runs[run].begin]; };
-    if (lasting_before && lasting_after && topologyOf (r - 1) == topologyOf (r + 1))
-      glitches.push_back ({runs[r].begin, runs[r].end, topologyOf (r - 1)});
-    else if (first && lasting_after)
-      glitches.push_back ({runs[r].begin, runs[r].end, topologyOf (r + 1)});
-    else if (last && lasting_before)
-      glitches.push_back ({runs[r].begin, runs[r].end, topologyOf (r - 1)});
+    }
+    int last = first;  // the stretch of short runs first..last
+    while (last + 1 < count && !lasting (last + 1))
+      ++last;
+    const bool lasting_before = first > 0, lasting_after = last + 1 < count;
+    std::optional<TopologySignature> beside;
+    if (lasting_before && lasting_after && topologyOf (first - 1) == topologyOf (last + 1))
+      beside = topologyOf (first - 1);
+    else if (!lasting_before && lasting_after)
+      beside = topologyOf (last + 1);
+    else if (lasting_before && !lasting_after)
+      beside = topologyOf (first - 1);
+    if (beside)
+      for (int r = first; r <= last; ++r)
+        if (!(topologyOf (r) == *beside))
+          glitches.push_back ({runs[r].begin, runs[r].end, *beside});
+    first = last + 1;
   }
   return glitches;
 }

@@ -56,7 +56,9 @@ struct TopologySignature
   * Glitch frames (beyond the paper). A topology that holds for at most
   * getMaximumGlitchFrames () frames and gives way to the same topology before and after (or,
   * at either end of the sequence, to that of the frames beside it) is a reconstruction glitch:
-  * Poisson's handles through a noisy point cloud, a limb fused to the body in one frame. An
+  * Poisson's handles through a noisy point cloud, a limb fused to the body in one frame. Short
+  * runs in a row count together (a handle in frames 12 and 14 of an otherwise genus-0 body:
+  * both are glitches, and 13 is of the body's topology anyway). An
   * interval that short shows no motion for Steps II and III, and cutting it off splits the
   * interval round it in two, so no cut is made there, by either rule; the frames stay in the
   * surrounding interval (getGlitchFrames ()), and Step II does not take one as its reference.
