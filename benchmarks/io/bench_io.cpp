@@ -119,11 +119,9 @@ BENCHMARK_CAPTURE (BM_LoadMesh, off, std::string ("sphere.off"))->Unit (benchmar
 BENCHMARK_CAPTURE (BM_LoadMesh, stl_binary, std::string ("binary.stl"))->Unit (benchmark::kMillisecond);
 BENCHMARK_CAPTURE (BM_LoadMesh, stl_ascii, std::string ("ascii.stl"))->Unit (benchmark::kMillisecond);
 
-/** One frame of a point-cloud capture of a generated human: range (0) points drawn on its
-  * surface, meshed at Poisson depth range (1) (normals estimated and oriented, Poisson, small
-  * pieces dropped). */
-void
-BM_MeshPointCloud (benchmark::State& state)
+/** \a count points drawn on the surface of a generated human's one frame. */
+Vertices
+humanCloud (int count)
 {
   synthetic::ArticulatedBodyGenerator generator;
   generator.setPreset ("human");
@@ -131,7 +129,16 @@ BM_MeshPointCloud (benchmark::State& state)
   generator.setSeed (5);
   synthetic::SyntheticSequence human;
   generator.generate (human);
-  const Vertices points = synthetic::sampleSurfacePoints (human.frames[0], static_cast<int> (state.range (0)), 5);
+  return synthetic::sampleSurfacePoints (human.frames[0], count, 5);
+}
+
+/** One frame of a point-cloud capture of a generated human: range (0) points drawn on its
+  * surface, meshed at Poisson depth range (1) (normals estimated and oriented, Poisson, small
+  * pieces dropped). */
+void
+BM_MeshPointCloud (benchmark::State& state)
+{
+  const Vertices points = humanCloud (static_cast<int> (state.range (0)));
   io::PointCloudMesher mesher;
   mesher.setDepth (static_cast<int> (state.range (1)));
   mesher.setInputCloud (io::toPointCloud (points));
@@ -150,6 +157,20 @@ BENCHMARK (BM_MeshPointCloud)
     ->Args ({50000, 8})
     ->Unit (benchmark::kMillisecond)
     ->UseRealTime ();
+
+/** PointCloudMesher::computeRoughness (what --cloud-smoothing adds to each cloud before it
+  * decides) on range (0) points of the generated human. */
+void
+BM_CloudRoughness (benchmark::State& state)
+{
+  io::PointCloudMesher mesher;
+  mesher.setInputCloud (io::toPointCloud (humanCloud (static_cast<int> (state.range (0)))));
+  double roughness = 0.0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize (roughness = mesher.computeRoughness ());
+  state.counters["roughness"] = roughness;
+}
+BENCHMARK (BM_CloudRoughness)->Arg (20000)->Arg (50000)->Unit (benchmark::kMillisecond)->UseRealTime ();
 
 }  // namespace
 
