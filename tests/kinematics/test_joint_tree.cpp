@@ -199,6 +199,30 @@ TEST (JointTree, RemovesTheJointInTheMiddleOfARigidSegmentAndKeepsTheBendingOnes
   EXPECT_EQ (parent, (std::vector<int>{-1, 0, 1, 2, 3}));
 }
 
+TEST (JointTree, PerFrameJitterDoesNotMakeAStraightJointBend)
+{
+  // Every joint of the leg jitters from frame to frame (a noisy capture), enough that the
+  // mid-shin joint's angle spans more than 8 degrees; its bend, read through a running median
+  // over 5 frames, does not. A knee bending by 16 degrees over the sequence still does.
+  std::mt19937 random (17);
+  std::normal_distribution<double> jitter (0.0, 0.005);
+  JointTracks tracks = bendingLeg (60, 16.0, 30.0);
+  for (auto& frame : tracks)
+    for (auto& joint : frame)
+      *joint += Eigen::Vector3d (jitter (random), jitter (random), jitter (random));
+  ASSERT_GT (boneAngleRange (tracks, 2, 1, 3), 8.0);  // what the angles alone would read
+  const std::vector<int> limb{0, 0, 0, 0, 0};
+  const std::vector<bool> is_tip{false, false, false, false, true};
+  std::vector<int> parent{-1, 0, 1, 2, 3};
+  EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 8.0), 1);
+  EXPECT_EQ (parent, (std::vector<int>{-1, 0, -2, 1, 3}));
+  // Read frame by frame (exact measurements, where a bend in one frame is a bend), it stays.
+  parent = {-1, 0, 1, 2, 3};
+  EXPECT_EQ (removeStraightJoints (tracks, limb, is_tip, parent, 8.0, 0.05, kDefaultStraightMeanAngle, 1), 0);
+  EXPECT_THROW (removeStraightJoints (tracks, limb, is_tip, parent, 8.0, 0.05, kDefaultStraightMeanAngle, 0),
+                KinematicsException);
+}
+
 TEST (JointTree, OffTheLimbsAStraightJointGoesWhenInLineAndStaysAtACorner)
 {
   const JointTracks tracks = bendingLeg (41, 40.0, 30.0);

@@ -155,6 +155,18 @@ boneAngles (const JointTracks& tracks, int j, int a, int b)
   return angles;
 }
 
+/** The running median of \a values over \a window samples (fewer at the ends). */
+std::vector<double>
+runningMedian (const std::vector<double>& values, int window)
+{
+  const int n = static_cast<int> (values.size ()), half = window / 2;
+  std::vector<double> smoothed (values.size ());
+  for (int i = 0; i < n; ++i)
+    smoothed[i] = median (std::vector<double> (values.begin () + std::max (0, i - half),
+                                               values.begin () + std::min (n, i + half + 1)));
+  return smoothed;
+}
+
 /** boneAngleRange () of the angles themselves. */
 double
 trimmedRange (const std::vector<double>& angles, double trim)
@@ -197,8 +209,11 @@ meanBoneAngle (const JointTracks& tracks, int j, int a, int b)
 
 int
 removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
-                      std::vector<int>& parent, double min_range, double trim, double min_mean_angle)
+                      std::vector<int>& parent, double min_range, double trim, double min_mean_angle, int median_frames)
 {
+  if (median_frames < 1)
+    throw KinematicsException ("removeStraightJoints: the running median needs at least 1 frame, got " +
+                               std::to_string (median_frames));
   const int count = static_cast<int> (parent.size ());
   if (static_cast<int> (limb.size ()) != count || static_cast<int> (is_tip.size ()) != count)
     throw KinematicsException ("removeStraightJoints: " + std::to_string (count) + " joints, but "
@@ -232,7 +247,7 @@ removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, c
       const std::vector<double> angles = boneAngles (tracks, j, a, b);
       if (!in_one_limb && !(mean (angles) >= min_mean_angle))
         continue;
-      const double range = trimmedRange (angles, trim);
+      const double range = trimmedRange (runningMedian (angles, median_frames), trim);
       if (range < smallest)
       {
         smallest = range;

@@ -131,14 +131,14 @@ bendQuantile (const AlignedInterval& interval)
   return interval.deformed ? 0.9 : 1.0;
 }
 
-/** The share of frames trimmed from each end of a bone angle's range (removeStraightJoints) for
-  * the same reason: none where no interval was deformed by Step II. */
-double
-angleRangeTrim (const std::vector<AlignedInterval::ConstPtr>& intervals)
+/** Whether no interval was deformed by Step II: the frames came with one connectivity, so the
+  * joints are measured without Step II's noise, and a bend in one frame (a rig's test poses) is
+  * a bend. */
+bool
+measuredExactly (const std::vector<AlignedInterval::ConstPtr>& intervals)
 {
-  const bool exact = std::none_of (intervals.begin (), intervals.end (),
-                                   [] (const AlignedInterval::ConstPtr& interval) { return interval->deformed; });
-  return exact ? 0.0 : 0.05;
+  return std::none_of (intervals.begin (), intervals.end (),
+                       [] (const AlignedInterval::ConstPtr& interval) { return interval->deformed; });
 }
 
 /** Sets LocalJoint::track and along_cone of each joint of \a partial (one per non-rigid area
@@ -923,11 +923,15 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   // there, as with the stiff joints, a cut cannot be told from a joint by its bend.
   const bool nothing_bends = std::all_of (partials.begin (), partials.end (),
                                           [] (const PartialStructure& partial) { return partial.all_stiff; });
+  // Measured with Step II's noise, a bend must hold over a few frames: the angle's 5% tails are
+  // trimmed and it is read through a running median; measured exactly, every frame counts.
+  const bool exact = measuredExactly (intervals_);
   std::vector<int> limb (global.size ());
   std::transform (global.begin (), global.end (), limb.begin (), [] (const GlobalJoint& g) { return g.track; });
   const int straight = nothing_bends ? 0
                                      : removeStraightJoints (tracks, limb, structure.is_tip, parent, minimum_articulation_,
-                                                             angleRangeTrim (intervals_));
+                                                             exact ? 0.0 : 0.05, kDefaultStraightMeanAngle,
+                                                             exact ? 1 : kDefaultBendMedianFrames);
   structure.short_bones_united = static_cast<int> (united.size ());
   structure.straight_joints_removed = straight;
   if (straight > 0 || !united.empty ())

@@ -75,8 +75,18 @@ boneAngleRange (const JointTracks& tracks, int j, int a, int b, double trim = 0.
 double
 meanBoneAngle (const JointTracks& tracks, int j, int a, int b);
 
+/** \brief Default mean bone angle from which removeStraightJoints () reads a joint as in line. */
+constexpr double kDefaultStraightMeanAngle = 150.0;
+
+/** \brief Default running-median window of removeStraightJoints (): motion is smooth over a few
+  * frames, the measurement noise of joint positions is not (on noisy point clouds the per-frame
+  * jitter alone made cuts inside a shin "bend" 9-11 degrees). */
+constexpr int kDefaultBendMedianFrames = 5;
+
 /** \brief Removes from a tree the joints that do not articulate, beyond the paper: an interior
-  * joint whose boneAngleRange () is below \a min_range degrees and that is either inside one
+  * joint whose bone angle, smoothed over time by a running median of \a median_frames frames,
+  * has a trimmed range (boneAngleRange ()'s) below \a min_range degrees and that is either
+  * inside one
   * limb (it carries a \a limb number >= 0, and each of its two tree neighbours the same number
   * or -1, the trunk's) or, wherever it lies, in line with its neighbours (meanBoneAngle () at
   * least \a min_mean_angle). Such a joint is the middle of one rigid segment (a non-rigid area
@@ -93,11 +103,14 @@ meanBoneAngle (const JointTracks& tracks, int j, int a, int b);
   * \param[in] min_range degrees; 0 removes nothing
   * \param[in] trim the quantiles of boneAngleRange ()
   * \param[in] min_mean_angle degrees; above 180 only joints inside one limb go
+  * \param[in] median_frames the running median's window over the frames where the angle is
+  *            known (1: the angles as measured, for exact measurements)
   * \return the number of joints removed
   */
 int
 removeStraightJoints (const JointTracks& tracks, const std::vector<int>& limb, const std::vector<bool>& is_tip,
-                      std::vector<int>& parent, double min_range, double trim = 0.05, double min_mean_angle = 150.0);
+                      std::vector<int>& parent, double min_range, double trim = 0.05,
+                      double min_mean_angle = kDefaultStraightMeanAngle, int median_frames = kDefaultBendMedianFrames);
 
 /** \brief Unites the two ends of every tree bone shorter than \a min_length when neither is a
   * tip, beyond the paper. Step III cannot place two joints much nearer than the width of an
