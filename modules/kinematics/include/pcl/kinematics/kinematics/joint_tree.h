@@ -86,15 +86,14 @@ constexpr int kDefaultBendMedianFrames = 5;
 /** \brief Removes from a tree the joints that do not articulate, beyond the paper: an interior
   * joint whose bone angle, smoothed over time by a running median of \a median_frames frames,
   * has a trimmed range (boneAngleRange ()'s) below \a min_range degrees and that is either
-  * inside one
-  * limb (it carries a \a limb number >= 0, and each of its two tree neighbours the same number
-  * or -1, the trunk's) or, wherever it lies, in line with its neighbours (meanBoneAngle () at
-  * least \a min_mean_angle). Such a joint is the middle of one rigid segment (a non-rigid area
-  * that the noise of Step II's alignment put there), and its bones become one. A joint off the
-  * limbs at a corner of the tree (a hip off the pelvis, an arm's base off an octopus' body) is
-  * kept however little it bends: it is where two parts meet. The straightest joint goes first
-  * and the others are tested again on the contracted tree. Tips, the root and branch points
-  * are never removed.
+  * inside one limb (it carries a \a limb number >= 0, and each of its two tree neighbours the
+  * same number or -1, the trunk's) or, wherever it lies, in line with its neighbours
+  * (meanBoneAngle () at least \a min_mean_angle). Such a joint is the middle of one rigid
+  * segment (a non-rigid area that the noise of Step II's alignment put there), and its bones
+  * become one. A joint off the limbs at a corner of the tree (a hip off the pelvis, an arm's
+  * base off an octopus' body) is kept however little it bends: it is where two parts meet. The
+  * straightest joint goes first and the others are tested again on the contracted tree. Tips,
+  * the root and branch points are never removed.
   * \param[in] tracks joint positions per frame
   * \param[in] limb per joint, the limb (cone track) it lies on, or -1
   * \param[in] is_tip per joint, whether it is a tip (never removed)
