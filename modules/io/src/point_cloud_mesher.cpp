@@ -110,15 +110,21 @@ centroidOf (const Cloud& cloud, const std::vector<int>& indices)
   return mean / static_cast<double> (indices.size ());
 }
 
-/** The scatter matrix (unnormalised covariance) of the points \a indices of \a cloud. */
+/** The scatter matrix of the points \a indices of \a cloud about \a mean. */
 Eigen::Matrix3d
-scatterOf (const Cloud& cloud, const std::vector<int>& indices)
+scatterAbout (const Cloud& cloud, const std::vector<int>& indices, const Eigen::Vector3d& mean)
 {
-  const Eigen::Vector3d mean = centroidOf (cloud, indices);
   Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero ();
   for (int i : indices)
     scatter += (positionOf (cloud[i]) - mean) * (positionOf (cloud[i]) - mean).transpose ();
   return scatter;
+}
+
+/** The scatter matrix (unnormalised covariance) of the points \a indices of \a cloud. */
+Eigen::Matrix3d
+scatterOf (const Cloud& cloud, const std::vector<int>& indices)
+{
+  return scatterAbout (cloud, indices, centroidOf (cloud, indices));
 }
 
 /** The least-variance axis of the points \a patch (unoriented). */
@@ -190,8 +196,9 @@ orientAlongSpanningTree (Cloud& cloud, const Neighbours& neighbours)
 double
 quadraticFitResidual (const Cloud& cloud, const std::vector<int>& patch)
 {
-  const Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (scatterOf (cloud, patch)).eigenvectors ();
   const Eigen::Vector3d mean = centroidOf (cloud, patch);
+  const Eigen::Matrix3d axes =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> (scatterAbout (cloud, patch, mean)).eigenvectors ();
   const Eigen::Index n = static_cast<Eigen::Index> (patch.size ());
   Eigen::MatrixXd basis (n, 6);
   Eigen::VectorXd height (n);
