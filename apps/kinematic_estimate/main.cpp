@@ -240,7 +240,7 @@ runTopology (const MeshSequence::ConstPtr& sequence, const Options& options, app
   for (const int f : result.glitch_frames)
     report.warn ("frame " + std::to_string (f) + " (" + sequence->source (f) + "): " +
                  std::to_string (signatures[f].components) + " surfaces of genus " + std::to_string (signatures[f].genus) +
-                 ", unlike the frames beside it; kept in its interval as a reconstruction glitch (--max-glitch-frames 0 cuts it)");
+                 ", unlike the rest of its interval; kept in it as a reconstruction glitch (--max-glitch-frames 0 cuts it)");
   result.mu = segmenter.getMu ();
   return result;
 }

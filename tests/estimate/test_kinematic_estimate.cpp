@@ -119,7 +119,7 @@ TEST_F (KinematicEstimate, StrayVerticesAndSurfacesAreReportedPerFrame)
   EXPECT_THAT (frame_3[0], HasSubstr ("2 connected surfaces"));
   EXPECT_THAT (frame_3[1], HasSubstr ("2 vertices belong to no triangle"));
   // The tetrahedron, in one frame only, is a glitch of Step I: no interval of its own.
-  EXPECT_THAT (frame_3[2], HasSubstr ("2 surfaces of genus 0, unlike the frames beside it"));
+  EXPECT_THAT (frame_3[2], HasSubstr ("2 surfaces of genus 0, unlike the rest of its interval"));
   EXPECT_EQ (report["glitch_frames"], nlohmann::json::array ({3}));
   EXPECT_EQ (report["intervals"].size (), 1u);
 }

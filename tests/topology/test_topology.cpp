@@ -150,9 +150,11 @@ TEST (TopologySegmenter, ShortRunsInARowBetweenTwoOfTheSameTopologyAreGlitchesTo
   EXPECT_EQ (segmenter.getGlitchFrames (), (std::vector<int>{12, 14}));
 }
 
-TEST (TopologySegmenter, AOneFrameTopologyBetweenTwoOthersIsAChange)
+TEST (TopologySegmenter, AOneFrameTopologyBetweenTwoOthersCutsOnceNotTwice)
 {
-  // An ellipsoid, one frame of a torus, then two ellipsoids apart: three topologies, two cuts.
+  // An ellipsoid, one frame of a torus, then two ellipsoids apart: three topologies, but the
+  // torus frame alone would be an interval without motion, so it goes with the later
+  // interval (the earliest of the two equally good cuts) as a glitch.
   std::mt19937 rng (3);
   auto sequence = std::make_shared<MeshSequence> ();
   for (int f = 0; f < 30; ++f)
@@ -178,8 +180,64 @@ TEST (TopologySegmenter, AOneFrameTopologyBetweenTwoOthersIsAChange)
   segmenter.setInputSequence (sequence);
   std::vector<Interval> intervals;
   segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 29}}));
+  EXPECT_EQ (segmenter.getGlitchFrames (), (std::vector<int>{12}));
+
+  segmenter.setMaximumGlitchFrames (0);
+  segmenter.segment (intervals);
   EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 12}, {13, 29}}));
-  EXPECT_TRUE (segmenter.getGlitchFrames ().empty ());
+}
+
+TEST (TopologySegmenter, AChangeThatFlickersCutsOnce)
+{
+  // As CutsWhereTheGenusChangesAndChangesBack, a torus in frames 14-22 of an ellipsoid, but
+  // the genus first flips for one frame (a torus in 12, an ellipsoid in 13) before it settles.
+  // One cut there, at the first torus; the ellipsoid frame 13 is the glitch.
+  std::mt19937 rng (7);
+  auto sequence = std::make_shared<MeshSequence> ();
+  for (int f = 0; f < 36; ++f)
+    sequence->addFrame (f == 12 || (f >= 14 && f < 23) ? wobblingTorus (f) : breathingEllipsoid (f, rng, 3));
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (sequence);
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 22}, {23, 35}}));
+  EXPECT_EQ (segmenter.getGlitchFrames (), (std::vector<int>{13}));
+
+  // With glitches of up to 2 frames, the same single cut.
+  segmenter.setMaximumGlitchFrames (2);
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 22}, {23, 35}}));
+
+  segmenter.setMaximumGlitchFrames (0);  // the paper's definition: every change cuts
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}, {12, 12}, {13, 13}, {14, 22}, {23, 35}}));
+}
+
+TEST (TopologySegmenter, ATopologyThatChangesEveryFrameIsReadAsTheMostFrequentOne)
+{
+  // No topology lasts two frames: a torus in every third frame of an ellipsoid, and in the
+  // other sequence an ellipsoid in every third frame of a torus.
+  for (const bool torus_mostly : {false, true})
+  {
+    std::mt19937 rng (13);
+    auto sequence = std::make_shared<MeshSequence> ();
+    std::vector<int> minority;
+    for (int f = 0; f < 12; ++f)
+    {
+      const bool odd_one = f % 3 == 1;
+      if (odd_one)
+        minority.push_back (f);
+      sequence->addFrame (odd_one != torus_mostly ? wobblingTorus (f) : breathingEllipsoid (f, rng, 3));
+    }
+    TopologySegmenter segmenter;
+    segmenter.setInputSequence (sequence);
+    segmenter.setMaximumGlitchFrames (2);  // the majority's runs are two frames long
+    std::vector<Interval> intervals;
+    segmenter.segment (intervals);
+    EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}})) << "torus mostly: " << torus_mostly;
+    EXPECT_EQ (segmenter.getGlitchFrames (), minority) << "torus mostly: " << torus_mostly;
+  }
 }
 
 TEST (TopologySegmenter, AThrowingProgressCallbackCancelsAndReachesTheCaller)

@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>
-#include <optional>
+#include <utility>
 
 namespace pcl {
 namespace kinematics {
@@ -24,10 +24,34 @@ struct SignatureRun
   TopologySignature beside;
 };
 
-/** The glitches of TopologySegmenter's class comment: runs of at most \a max_frames frames of one
-  * signature whose stretch of such short runs lies between two longer runs of one signature, or
-  * at an end of the sequence beside a longer run. A stretch may hold several short runs (a
-  * handle that opens and closes in two frames a few frames apart), each a glitch. */
+/** The signature of most frames (of those tied, the one seen first). */
+TopologySignature
+mostFrequentSignature (const std::vector<TopologySignature>& signatures)
+{
+  std::vector<std::pair<TopologySignature, int>> counts;
+  for (const TopologySignature& signature : signatures)
+  {
+    const auto seen = std::find_if (counts.begin (), counts.end (), [&] (const auto& c) { return c.first == signature; });
+    if (seen == counts.end ())
+      counts.emplace_back (signature, 1);
+    else
+      ++seen->second;
+  }
+  return std::max_element (counts.begin (), counts.end (), [] (const auto& a, const auto& b) {
+           return a.second < b.second;  // max_element keeps the first of equals
+         })->first;
+}
+
+/** The glitches of TopologySegmenter's class comment. The signature runs of at most \a max_frames
+  * frames come in stretches of such short runs; each stretch is read as the lasting topology
+  * beside it, and its runs of another topology are the glitches:
+  *  - between two lasting runs, frames before a split as the earlier topology and frames from
+  *    it on as the later one, the split leaving the fewest frames read as another topology than
+  *    their own (of those tied, the earliest). Between two runs of one topology that is the
+  *    whole stretch read as it; between two topologies a flicker (A B A B B) cuts once;
+  *  - at either end of the sequence, as the run beside it;
+  *  - with no lasting run at all (a topology that flickers every frame), the most frequent
+  *    topology of the sequence. */
 std::vector<SignatureRun>
 glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
 {
@@ -40,7 +64,27 @@ glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
   const int count = static_cast<int> (runs.size ());
   const auto lasting = [&] (int r) { return runs[r].end - runs[r].begin > max_frames; };
   const auto topologyOf = [&] (int r) { return signatures[runs[r].begin]; };
+  const auto framesUnlike = [&] (int first, int last, const TopologySignature& read) {
+    int frames = 0;
+    for (int r = first; r <= last; ++r)
+      if (!(topologyOf (r) == read))
+        frames += runs[r].end - runs[r].begin;
+    return frames;
+  };
   std::vector<SignatureRun> glitches;
+  const auto readAs = [&] (int first, int last, const TopologySignature& read) {
+    for (int r = first; r <= last; ++r)
+      if (!(topologyOf (r) == read))
+        glitches.push_back ({runs[r].begin, runs[r].end, read});
+  };
+  int lasting_runs = 0;
+  for (int r = 0; r < count; ++r)
+    lasting_runs += lasting (r) ? 1 : 0;
+  if (lasting_runs == 0)
+  {
+    readAs (0, count - 1, mostFrequentSignature (signatures));
+    return glitches;
+  }
   for (int first = 0; first < count;)
   {
     if (lasting (first))
@@ -51,18 +95,23 @@ glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
     int last = first;  // the stretch of short runs first..last
     while (last + 1 < count && !lasting (last + 1))
       ++last;
-    const bool lasting_before = first > 0, lasting_after = last + 1 < count;
-    std::optional<TopologySignature> beside;
-    if (lasting_before && lasting_after && topologyOf (first - 1) == topologyOf (last + 1))
-      beside = topologyOf (first - 1);
-    else if (!lasting_before && lasting_after)
-      beside = topologyOf (last + 1);
-    else if (lasting_before && !lasting_after)
-      beside = topologyOf (first - 1);
-    if (beside)
-      for (int r = first; r <= last; ++r)
-        if (!(topologyOf (r) == *beside))
-          glitches.push_back ({runs[r].begin, runs[r].end, *beside});
+    if (first == 0)
+      readAs (first, last, topologyOf (last + 1));
+    else if (last + 1 == count)
+      readAs (first, last, topologyOf (first - 1));
+    else
+    {
+      const TopologySignature before = topologyOf (first - 1), after = topologyOf (last + 1);
+      int split = first, fewest = framesUnlike (first, last, after);
+      for (int s = first + 1; s <= last + 1; ++s)
+        if (const int unlike = framesUnlike (first, s - 1, before) + framesUnlike (s, last, after); unlike < fewest)
+        {
+          fewest = unlike;
+          split = s;
+        }
+      readAs (first, split - 1, before);
+      readAs (split, last, after);
+    }
     first = last + 1;
   }
   return glitches;

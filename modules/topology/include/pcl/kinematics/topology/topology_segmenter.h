@@ -54,14 +54,19 @@ struct TopologySignature
   * meant to ignore are ignored here too.
   *
   * Glitch frames (beyond the paper). A topology that holds for at most
-  * getMaximumGlitchFrames () frames and gives way to the same topology before and after (or,
-  * at either end of the sequence, to that of the frames beside it) is a reconstruction glitch:
-  * Poisson's handles through a noisy point cloud, a limb fused to the body in one frame. Short
-  * runs in a row count together (a handle in frames 12 and 14 of an otherwise genus-0 body:
-  * both are glitches, and 13 is of the body's topology anyway). An
-  * interval that short shows no motion for Steps II and III, and cutting it off splits the
+  * getMaximumGlitchFrames () frames is a reconstruction glitch, not a change: Poisson's handles
+  * through a noisy point cloud, a limb fused to the body in one frame. Short runs in a row form
+  * one stretch, read as the lasting topology beside it:
+  *  - between two runs of one topology, as it (a handle in frames 12 and 14 of an otherwise
+  *    genus-0 body: both are glitches, and 13 is of the body's topology anyway);
+  *  - between two topologies, as the earlier one up to a split and the later one from it, the
+  *    split leaving the fewest frames of another topology (of those tied, the earliest), so a
+  *    change that flickers (A A A B A B B B) cuts once;
+  *  - at either end of the sequence, as the topology beside it;
+  *  - with no lasting topology at all (one that changes every frame), as the most frequent one.
+  * An interval that short shows no motion for Steps II and III, and cutting it off splits the
   * interval round it in two, so no cut is made there, by either rule; the frames stay in the
-  * surrounding interval (getGlitchFrames ()), and Step II does not take one as its reference.
+  * interval round them (getGlitchFrames ()), and Step II does not take one as its reference.
   *
   * \code
   * pcl::kinematics::TopologySegmenter segmenter;
