@@ -119,6 +119,34 @@ TEST (JointTree, ATipWithTwoCandidateBonesHangsFromTheSteadierOne)
   EXPECT_THROW (spanningTreeByLengthVariation (4, candidates, tracks, 0, {false, true}), KinematicsException);
 }
 
+TEST (JointTree, GroupsAreBridgedByTheirNearestJointsEvenWhenNoFrameMeasuresBoth)
+{
+  // Joints 0-1 and 2-3 are two groups. 4 joins no candidate bone and is measured only in
+  // frames 6-9, while 0-3 are known in frames 0-5: no frame has 4 with any other joint. Tip 5,
+  // known in every frame, is never bridged.
+  JointTracks tracks (10, std::vector<Skeleton::Position> (6));
+  for (int f = 0; f < 10; ++f)
+  {
+    const double x = 0.1 * f;  // the body walks along x
+    if (f < 6)
+    {
+      tracks[f][0] = Eigen::Vector3d (x, 0, 0);
+      tracks[f][1] = Eigen::Vector3d (x, 1, 0);
+      tracks[f][2] = Eigen::Vector3d (x, 1.5, 0);
+      tracks[f][3] = Eigen::Vector3d (x, 2.5, 0);
+    }
+    else
+      tracks[f][4] = Eigen::Vector3d (x, 3.0, 0);
+    tracks[f][5] = Eigen::Vector3d (x, -0.2, 0);
+  }
+  std::vector<std::pair<int, int>> bones{{0, 1}, {2, 3}, {0, 5}};
+  bridgeJointGroups (tracks, {false, false, false, false, false, true}, bones);
+  // 1-2 (0.5 apart in the same frames) first; then 4, which no frame measures with another
+  // joint, to 3: 4 in frame 6 is 0.51 from 3 in frame 5, the nearest frames in time.
+  EXPECT_EQ (bones, (std::vector<std::pair<int, int>>{{0, 1}, {2, 3}, {0, 5}, {1, 2}, {3, 4}}));
+  EXPECT_NO_THROW (spanningTreeByLengthVariation (6, bones, tracks, 0, {false, false, false, false, false, true}));
+}
+
 TEST (JointTree, ACutOffJointIsReported)
 {
   JointTracks tracks (3, std::vector<Skeleton::Position> (3, Eigen::Vector3d::Zero ()));

@@ -70,6 +70,61 @@ coincidentJoints (const JointTracks& tracks, double radius)
   return pairs;
 }
 
+namespace {
+
+/** The distance between joints \a a and \a b in the two frames, one measuring each, nearest in
+  * time (of those tied, the earliest); infinite when either is never measured. */
+double
+distanceAcrossTime (const JointTracks& tracks, int a, int b)
+{
+  const int frames = static_cast<int> (tracks.size ());
+  double best = std::numeric_limits<double>::infinity ();
+  int nearest_gap = frames;
+  for (int fa = 0; fa < frames; ++fa)
+    if (tracks[fa][a])
+      for (int fb = 0; fb < frames; ++fb)
+        if (tracks[fb][b] && std::abs (fa - fb) < nearest_gap)
+        {
+          nearest_gap = std::abs (fa - fb);
+          best = (*tracks[fa][a] - *tracks[fb][b]).norm ();
+        }
+  return best;
+}
+
+}  // namespace
+
+void
+bridgeJointGroups (const JointTracks& tracks, const std::vector<bool>& is_tip, std::vector<std::pair<int, int>>& bones)
+{
+  const int count = static_cast<int> (is_tip.size ());
+  while (true)
+  {
+    DisjointSets groups (count);
+    for (const auto& [a, b] : bones)
+      if (!is_tip[a] && !is_tip[b])
+        groups.unite (a, b);
+    // Pairs measured together first (false < true), then the nearest.
+    std::pair<bool, double> best{true, std::numeric_limits<double>::infinity ()};
+    std::pair<int, int> bridge{-1, -1};
+    for (int a = 0; a < count; ++a)
+      for (int b = a + 1; b < count; ++b)
+        if (!is_tip[a] && !is_tip[b] && groups.find (a) != groups.find (b))
+        {
+          const double together = meanJointDistance (tracks, a, b);
+          const std::pair<bool, double> d = std::isfinite (together) ? std::pair{false, together}
+                                                                      : std::pair{true, distanceAcrossTime (tracks, a, b)};
+          if (d < best)
+          {
+            best = d;
+            bridge = {a, b};
+          }
+        }
+    if (bridge.first < 0)
+      return;
+    bones.push_back (bridge);
+  }
+}
+
 std::vector<int>
 spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int, int>>& candidates,
                                const JointTracks& tracks, int root, const std::vector<bool>& is_tip)

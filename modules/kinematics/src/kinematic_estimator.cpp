@@ -374,7 +374,8 @@ partialStructure (const AlignedInterval& interval, IntervalSegmentation& segment
   std::vector<std::vector<int>> joint_vertices;
   for (SurfaceArea& area : areas)
   {
-    if (area.kind != AreaKind::NonRigid)
+    // An area that the cylinders' splits left without vertices has no place to put a joint.
+    if (area.kind != AreaKind::NonRigid || area.vertices.empty ())
       continue;
     int& joint = joint_of_root[same_joint.find (area.label)];
     if (joint < 0)
@@ -652,41 +653,6 @@ dropJointsSeenInFewIntervals (std::vector<PartialStructure>& partials, std::vect
   return true;
 }
 
-/** Where the candidate bones leave the joints that are not tips in several groups (a body part
-  * whose joints no rigid area links to the rest; a tip joins no groups, since the tree hangs it
-  * from one joint only), the nearest pair of joints of two groups is linked, until one group is
-  * left, so that the minimum spanning tree spans every joint. Tips are never linked this way:
-  * a tip hangs from its own limb. */
-void
-bridgeGroups (const JointTracks& tracks, const std::vector<bool>& is_tip,
-              std::vector<std::pair<int, int>>& bones)
-{
-  const int count = static_cast<int> (is_tip.size ());
-  while (true)
-  {
-    DisjointSets groups (count);
-    for (const auto& [a, b] : bones)
-      if (!is_tip[a] && !is_tip[b])
-        groups.unite (a, b);
-    double best = std::numeric_limits<double>::infinity ();
-    std::pair<int, int> bridge{-1, -1};
-    for (int a = 0; a < count; ++a)
-      for (int b = a + 1; b < count; ++b)
-        if (!is_tip[a] && !is_tip[b] && groups.find (a) != groups.find (b))
-        {
-          const double d = meanJointDistance (tracks, a, b);
-          if (d < best)
-          {
-            best = d;
-            bridge = {a, b};
-          }
-        }
-    if (bridge.first < 0)
-      return;
-    bones.push_back (bridge);
-  }
-}
-
 /** The root: the interior joint nearest, on average, to the centroid of the surface. */
 int
 chooseRoot (const JointTracks& tracks, const std::vector<bool>& is_tip,
@@ -898,7 +864,7 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
     }
   }
   std::vector<std::pair<int, int>> candidates (candidate_set.begin (), candidate_set.end ());
-  bridgeGroups (tracks, structure.is_tip, candidates);
+  bridgeJointGroups (tracks, structure.is_tip, candidates);
 
   // Section 6.3.2: the tree.
   std::vector<Eigen::Vector3d> surface_centroids;

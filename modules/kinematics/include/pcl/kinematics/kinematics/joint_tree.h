@@ -39,6 +39,22 @@ meanJointDistance (const JointTracks& tracks, int a, int b);
 std::vector<std::pair<int, int>>
 coincidentJoints (const JointTracks& tracks, double radius);
 
+/** \brief Where the candidate \a bones leave the joints that are not tips in several groups (a
+  * body part whose joints no rigid area links to the rest), links the nearest pair of joints of
+  * two groups, until one group is left, so that spanningTreeByLengthVariation () spans every
+  * joint. Tips are never linked this way: a tip hangs from its own limb.
+  *
+  * Nearest by meanJointDistance (). Two joints that no frame measures together (one seen only
+  * before a contact, the other only after it) are linked only where no pair of the two groups
+  * shares a frame, and then by the distance between their positions in the two frames nearest
+  * in time.
+  * \param[in] tracks joint positions per frame
+  * \param[in] is_tip per joint, whether it is the tip of a limb
+  * \param[in,out] bones candidate bones as joint pairs; the links are appended
+  */
+void
+bridgeJointGroups (const JointTracks& tracks, const std::vector<bool>& is_tip, std::vector<std::pair<int, int>>& bones);
+
 /** \brief Section 6.3.2: the redundant bones at branch points removed by a minimum spanning
   * tree of the candidate bones, each weighted by lengthVariation () — a real bone keeps its
   * length, a shortcut between two limbs does not.
