@@ -1,11 +1,11 @@
 #!/bin/bash
 # End-to-end accuracy on generated sequences: kinematic_synth -> kinematic_estimate (defaults,
-# plus any extra options given) -> kinematic_eval, for six kinds of sequence and seven seeds,
+# plus any extra options given) -> kinematic_eval, for seven kinds of sequence and seven seeds,
 # then the mean of each kind's figures (doc/kinematics.md's table).
 #   benchmarks/score_synthetic.sh [BUILD_DIR] [WORK_DIR] [-- extra kinematic_estimate options]
 # SEEDS="601 602" and KINDS="human40 octopus40" choose other seeds (the held-out ones are
 # 601-607) or fewer kinds.
-# About 6 minutes on a 2-core machine. WORK_DIR keeps the sequences, so a second run only
+# About 15 minutes on a 2-core machine. WORK_DIR keeps the sequences, so a second run only
 # estimates again.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
@@ -20,12 +20,13 @@ declare -A kinds=(
   [human60]="--preset human --frames 60"
   [human60_noise]="--preset human --frames 60 --noise 0.005"
   [human60_contact]="--preset human --frames 60 --contact"
+  [human40_contact]="--preset human --frames 40 --contact"
   [quadruped40]="--preset quadruped --frames 40"
   [octopus40]="--preset octopus --frames 40"
 )
 results="$work/results.txt"
 : > "$results"
-for kind in ${KINDS:-human40 human60 human60_noise human60_contact quadruped40 octopus40}; do
+for kind in ${KINDS:-human40 human60 human60_noise human60_contact human40_contact quadruped40 octopus40}; do
   [ -n "${kinds[$kind]:-}" ] || { echo "unknown kind '$kind' (known: ${!kinds[*]})" >&2; exit 2; }
   for seed in ${SEEDS:-501 502 503 504 505 506 507}; do
     sequence="$work/$kind-$seed"

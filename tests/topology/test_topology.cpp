@@ -238,6 +238,18 @@ TEST (TopologySegmenter, ATopologyThatChangesEveryFrameIsReadAsTheMostFrequentOn
     EXPECT_EQ (intervals, (std::vector<Interval>{{0, 11}})) << "torus mostly: " << torus_mostly;
     EXPECT_EQ (segmenter.getGlitchFrames (), minority) << "torus mostly: " << torus_mostly;
   }
+
+  // Tied (an ellipsoid, then a torus): no majority tells the glitch, so the change cuts.
+  std::mt19937 rng (17);
+  auto tied = std::make_shared<MeshSequence> ();
+  tied->addFrame (breathingEllipsoid (0, rng, 3));
+  tied->addFrame (wobblingTorus (1));
+  TopologySegmenter segmenter;
+  segmenter.setInputSequence (tied);
+  std::vector<Interval> intervals;
+  segmenter.segment (intervals);
+  EXPECT_EQ (intervals, (std::vector<Interval>{{0, 0}, {1, 1}}));
+  EXPECT_TRUE (segmenter.getGlitchFrames ().empty ());
 }
 
 TEST (TopologySegmenter, AThrowingProgressCallbackCancelsAndReachesTheCaller)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <utility>
 
 namespace pcl {
@@ -24,8 +25,8 @@ struct SignatureRun
   TopologySignature beside;
 };
 
-/** The signature of most frames (of those tied, the one seen first). */
-TopologySignature
+/** The signature of more frames than any other; none where two are tied for most. */
+std::optional<TopologySignature>
 mostFrequentSignature (const std::vector<TopologySignature>& signatures)
 {
   std::vector<std::pair<TopologySignature, int>> counts;
@@ -37,21 +38,15 @@ mostFrequentSignature (const std::vector<TopologySignature>& signatures)
     else
       ++seen->second;
   }
-  return std::max_element (counts.begin (), counts.end (), [] (const auto& a, const auto& b) {
-           return a.second < b.second;  // max_element keeps the first of equals
-         })->first;
+  std::sort (counts.begin (), counts.end (), [] (const auto& a, const auto& b) { return a.second > b.second; });
+  if (counts.empty () || (counts.size () > 1 && counts[0].second == counts[1].second))
+    return std::nullopt;
+  return counts[0].first;
 }
 
-/** The glitches of TopologySegmenter's class comment. The signature runs of at most \a max_frames
-  * frames come in stretches of such short runs; each stretch is read as the lasting topology
-  * beside it, and its runs of another topology are the glitches:
-  *  - between two lasting runs, frames before a split as the earlier topology and frames from
-  *    it on as the later one, the split leaving the fewest frames read as another topology than
-  *    their own (of those tied, the earliest). Between two runs of one topology that is the
-  *    whole stretch read as it; between two topologies a flicker (A B A B B) cuts once;
-  *  - at either end of the sequence, as the run beside it;
-  *  - with no lasting run at all (a topology that flickers every frame), the most frequent
-  *    topology of the sequence. */
+/** The glitches of TopologySegmenter's class comment: each stretch of runs of at most
+  * \a max_frames frames read as the lasting topology beside it (between two, split where the
+  * fewest frames disagree), and the runs of the stretch that it does not match. */
 std::vector<SignatureRun>
 glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
 {
@@ -82,7 +77,10 @@ glitchRuns (const std::vector<TopologySignature>& signatures, int max_frames)
     lasting_runs += lasting (r) ? 1 : 0;
   if (lasting_runs == 0)
   {
-    readAs (0, count - 1, mostFrequentSignature (signatures));
+    // Which frames are the glitches is then a matter of majority; with a tie (a sphere, then a
+    // torus) nothing tells a glitch from a change, and every change cuts, as in the paper.
+    if (const std::optional<TopologySignature> most = mostFrequentSignature (signatures))
+      readAs (0, count - 1, *most);
     return glitches;
   }
   for (int first = 0; first < count;)

@@ -63,7 +63,8 @@ struct TopologySignature
   *    split leaving the fewest frames of another topology (of those tied, the earliest), so a
   *    change that flickers (A A A B A B B B) cuts once;
   *  - at either end of the sequence, as the topology beside it;
-  *  - with no lasting topology at all (one that changes every frame), as the most frequent one.
+  *  - with no lasting topology at all (one that changes every frame), as the one of more frames
+  *    than any other (with a tie, such as a sphere and then a torus, every change cuts).
   * An interval that short shows no motion for Steps II and III, and cutting it off splits the
   * interval round it in two, so no cut is made there, by either rule; the frames stay in the
   * interval round them (getGlitchFrames ()), and Step II does not take one as its reference.
