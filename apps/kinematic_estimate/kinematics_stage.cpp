@@ -165,7 +165,7 @@ describeSkeleton (const KinematicStructure& structure)
 {
   const Skeleton& skeleton = structure.skeleton;
   int inferred = 0;
-  for (const auto& frame : structure.inferred)
+  for (const auto& frame : structure.skeleton.inferred)
     inferred += static_cast<int> (std::count (frame.begin (), frame.end (), true));
   const auto tips = std::count (structure.is_tip.begin (), structure.is_tip.end (), true);
   return {{"file", "skeleton.json"},

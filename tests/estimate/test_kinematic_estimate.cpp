@@ -215,6 +215,12 @@ TEST_F (KinematicEstimate, WritesASkeletonWhoseBonesKeepOneLengthAndWhoseTipsAre
   EXPECT_EQ (tips, report["alignment"]["intervals"][0]["leaf_count"].get<int> ());
   EXPECT_LE (tips, 5);
   EXPECT_EQ (report["skeleton"]["joints"].get<int> (), estimate.jointCount ());
+  // The positions that were not measured are marked, as many as the report counts.
+  ASSERT_EQ (estimate.inferred.size (), 24u);
+  int inferred = 0;
+  for (const std::vector<bool>& frame : estimate.inferred)
+    inferred += static_cast<int> (std::count (frame.begin (), frame.end (), true));
+  EXPECT_EQ (inferred, report["skeleton"]["inferred_positions"].get<int> ());
   EXPECT_TRUE (report["parameters"]["skeleton"]["split_areas"].get<bool> ());
   EXPECT_TRUE (report["timings"].contains ("kinematics"));
   // --constraint-weight auto (the default) tried every weight and kept the structure that the

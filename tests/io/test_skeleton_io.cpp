@@ -94,6 +94,7 @@ expectSameSkeleton (const Skeleton& a, const Skeleton& b)
         EXPECT_EQ (*a.positions[f][j], *b.positions[f][j]);
       }
     }
+  EXPECT_EQ (a.inferred, b.inferred);
   EXPECT_EQ (a.intervals, b.intervals);
   EXPECT_EQ (a.topology_changes, b.topology_changes);
   EXPECT_EQ (a.articulated, b.articulated);
@@ -165,11 +166,27 @@ TEST (SkeletonJson, GroundTruthFieldsAreWrittenOnlyWhenSet)
   estimate.bbox_diagonal.reset ();
   const std::string text = io::formatSkeleton (estimate);
   const nlohmann::json document = nlohmann::json::parse (text);
-  for (const char* key : {"topology_changes", "articulated", "height", "bbox_diagonal"})
+  for (const char* key : {"topology_changes", "articulated", "height", "bbox_diagonal", "inferred"})
     EXPECT_FALSE (document.contains (key)) << key;
   for (const char* key : {"format", "version", "source", "frame_count", "joints", "bones", "positions", "intervals"})
     EXPECT_TRUE (document.contains (key)) << key;
   expectSameSkeleton (estimate, io::parseSkeleton (text));
+}
+
+TEST (SkeletonJson, InferredPositionsAreMarkedPerFrameAndJoint)
+{
+  Skeleton estimate = makeGroundTruth ();
+  estimate.inferred.assign (4, std::vector<bool> (4, false));
+  estimate.inferred[1][3] = estimate.inferred[3][0] = true;
+  const std::string text = io::formatSkeleton (estimate);
+  const nlohmann::json document = nlohmann::json::parse (text);
+  EXPECT_EQ (document["inferred"][1], nlohmann::json::parse ("[false, false, false, true]"));
+  EXPECT_EQ (document["inferred"][3][0], true);
+  expectSameSkeleton (estimate, io::parseSkeleton (text));
+
+  // An inferred position must be a position.
+  estimate.inferred[2][3] = true;  // the knee is unknown in frame 2
+  EXPECT_TRUE (throwsWith ([&] { io::formatSkeleton (estimate); }, {"joint 3 in frame 2 is marked inferred but has no position"}));
 }
 
 TEST (SkeletonJson, UnknownFieldsAreIgnored)
@@ -228,6 +245,9 @@ TEST (SkeletonJson, SchemaViolationsNameTheField)
       {[] (Json& d) { d["intervals"] = Json::parse ("[[0, 0], [2, 2]]"); }, "intervals do not cover"},
       {[] (Json& d) { d["intervals"][0] = 0; }, "field 'intervals[0]': expected [begin, end]"},
       {[] (Json& d) { d["articulated"] = Json::array ({true}); }, "'articulated' has 1 entries for 3 joints"},
+      {[] (Json& d) { d["inferred"] = Json::parse ("[[false, false, false]]"); }, "'inferred' has 1 frames for 3"},
+      {[] (Json& d) { d["inferred"] = Json::parse ("[[false], [false], [false]]"); }, "'inferred' has 1 entries in frame 0 for 3 joints"},
+      {[] (Json& d) { d["inferred"] = Json::parse ("[[false, 0, false], [], []]"); }, "field 'inferred[0][1]': expected true or false"},
       {[] (Json& d) { d["articulated"] = Json::array ({true, 1, false}); }, "field 'articulated[1]': expected true or false"},
       {[] (Json& d) { d["topology_changes"] = Json::array ({7}); }, "field 'topology_changes[0]': frame 7 is outside 0..2"},
       {[] (Json& d) { d["height"] = -1.0; }, "field 'height': must be a positive number"},

@@ -84,6 +84,22 @@ Skeleton::validate () const
   if (!intervals.empty () && !coversSequence (intervals, frameCount ()))
     throw KinematicsException ("the intervals do not cover frames 0.." +
                                std::to_string (frameCount () - 1) + " in order");
+  if (!inferred.empty ())
+  {
+    if (static_cast<int> (inferred.size ()) != frameCount ())
+      throw KinematicsException ("'inferred' has " + std::to_string (inferred.size ()) + " frames for " +
+                                 std::to_string (frameCount ()));
+    for (int f = 0; f < frameCount (); ++f)
+    {
+      if (static_cast<int> (inferred[f].size ()) != n)
+        throw KinematicsException ("'inferred' has " + std::to_string (inferred[f].size ()) + " entries in frame " +
+                                   std::to_string (f) + " for " + std::to_string (n) + " joints");
+      for (int j = 0; j < n; ++j)
+        if (inferred[f][j] && !positions[f][j])
+          throw KinematicsException ("joint " + std::to_string (j) + " in frame " + std::to_string (f) +
+                                     " is marked inferred but has no position");
+    }
+  }
   if (!articulated.empty () && static_cast<int> (articulated.size ()) != n)
     throw KinematicsException ("'articulated' has " + std::to_string (articulated.size ()) +
                                " entries for " + std::to_string (n) + " joints");

@@ -186,6 +186,29 @@ readPositions (const FieldReader& reader, const Json& root, int frame_count, Ske
   }
 }
 
+/** The optional "inferred": one array of booleans per frame, one per joint. */
+void
+readInferred (const FieldReader& reader, const Json& root, Skeleton& skeleton)
+{
+  const Json* inferred = FieldReader::optional (root, "inferred");
+  if (!inferred)
+    return;
+  reader.array (*inferred, "inferred");
+  for (std::size_t f = 0; f < inferred->size (); ++f)
+  {
+    const std::string field = indexed ("inferred", f);
+    const Json& frame = reader.array ((*inferred)[f], field);
+    std::vector<bool> marks;
+    for (std::size_t j = 0; j < frame.size (); ++j)
+    {
+      if (!frame[j].is_boolean ())
+        reader.fail (field + "[" + std::to_string (j) + "]", std::string ("expected true or false, found ") + typeName (frame[j]));
+      marks.push_back (frame[j].get<bool> ());
+    }
+    skeleton.inferred.push_back (std::move (marks));
+  }
+}
+
 void
 readIntervals (const FieldReader& reader, const Json& root, Skeleton& skeleton)
 {
@@ -299,6 +322,7 @@ parseSkeleton (const std::string& text, const std::string& origin)
   readJoints (reader, root, skeleton);
   readBones (reader, root, skeleton);
   readPositions (reader, root, frame_count, skeleton);
+  readInferred (reader, root, skeleton);
   readIntervals (reader, root, skeleton);
   readGroundTruth (reader, root, frame_count, skeleton);
   try
@@ -363,6 +387,13 @@ formatSkeleton (const Skeleton& skeleton)
       arrayField ("bones", bones),
       arrayField ("positions", positions),
       "  \"intervals\": " + dumpCompact (intervals)};
+  if (!skeleton.inferred.empty ())
+  {
+    std::vector<std::string> inferred;
+    for (const std::vector<bool>& frame : skeleton.inferred)
+      inferred.push_back (dumpCompact (frame));
+    fields.push_back (arrayField ("inferred", inferred));
+  }
   // Ground-truth fields only where they are set.
   if (!skeleton.topology_changes.empty ())
     fields.push_back ("  \"topology_changes\": " + dumpCompact (skeleton.topology_changes));

@@ -923,12 +923,12 @@ KinematicEstimator::estimate (KinematicStructure& structure) const
   optimizer.setInputSkeleton (measured);
   optimizer.optimize (structure.skeleton);
   structure.measured = *measured;
-  structure.inferred = optimizer.getInferred ();
+  structure.skeleton.inferred = optimizer.getInferred ();
   for (std::size_t f = 0; f < carried.size (); ++f)
     for (std::size_t j = 0; j < carried[f].size (); ++j)
       if (carried[f][j])
       {
-        structure.inferred[f][j] = true;
+        structure.skeleton.inferred[f][j] = true;
         ++structure.carried_positions;
       }
   structure.bone_fit_rms = optimizer.getResidualRms ();

@@ -52,6 +52,11 @@ struct Skeleton
   std::vector<SkeletonBone> bones;
   /** \brief positions[f][j]: joint j in frame f, or empty where unknown. */
   std::vector<std::vector<Position>> positions;
+  /** \brief Estimates only: inferred[f][j] is true where joint j was not measured in frame f
+    * and its position there was inferred (a tip hidden by a contact, or a joint carried by the
+    * surface through an interval that did not measure it); empty when nothing is marked.
+    */
+  std::vector<std::vector<bool>> inferred;
   /** \brief Topology-coherent intervals (Step I), covering all frames in order. */
   std::vector<Interval> intervals;
 

@@ -64,7 +64,9 @@ struct KinematicStructure
   using ConstPtr = std::shared_ptr<const KinematicStructure>;
 
   /** \brief The joint tree, one position per joint and frame with the bone lengths fixed, the
-    * bone lengths and the intervals: the content of skeleton.json.
+    * bone lengths and the intervals: the content of skeleton.json. Skeleton::inferred marks
+    * the positions that were not measured: those of the fixed-length skeleton of the
+    * neighbouring frames (a hidden tip), or carried by the surface (carried_positions).
     */
   Skeleton skeleton;
   /** \brief The same tree before the bone lengths were fixed: each joint where it was measured
@@ -73,11 +75,6 @@ struct KinematicStructure
     * (carryJointsThroughUnmeasuredIntervals ()); empty elsewhere.
     */
   Skeleton measured;
-  /** \brief inferred[f][j]: true where joint j was not measured in frame f and its position
-    * comes from the fixed-length skeleton of the neighbouring frames (e.g. a hidden tip) or was
-    * carried by the surface (carried_positions).
-    */
-  std::vector<std::vector<bool>> inferred;
   /** \brief Per joint: true for a tip (a leaf of the body), false for a joint measured as the
     * centroid of a non-rigid area.
     */
