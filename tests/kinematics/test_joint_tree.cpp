@@ -119,6 +119,31 @@ TEST (JointTree, ATipWithTwoCandidateBonesHangsFromTheSteadierOne)
   EXPECT_THROW (spanningTreeByLengthVariation (4, candidates, tracks, 0, {false, true}), KinematicsException);
 }
 
+TEST (JointTree, ATipHangsFromTheLastJointOfItsLimbRatherThanFromOneInside)
+{
+  // Shoulder 0 (root), elbow 1, wrist 2 and hand tip 3. The hand keeps its distance to the
+  // elbow exactly and to the wrist only roughly (the wrist measured with noise), so the
+  // steadiest of its two candidates is the elbow; but the wrist ends the tree of joints and is
+  // nearer the hand, and a joint between two rigid parts is no end: the hand hangs from it.
+  JointTracks tracks;
+  for (int f = 0; f < 10; ++f)
+  {
+    const double bend = 0.1 * f, wrist_noise = f % 2 == 0 ? 0.02 : -0.02;
+    const Eigen::Vector3d elbow (1, 0, 0), forearm (std::cos (bend), std::sin (bend), 0);
+    tracks.push_back ({Eigen::Vector3d::Zero (), elbow, elbow + (0.5 + wrist_noise) * forearm, elbow + 0.8 * forearm});
+  }
+  const std::vector<bool> is_tip{false, false, false, true};
+  ASSERT_LT (lengthVariation (tracks, 1, 3), lengthVariation (tracks, 2, 3));
+  EXPECT_EQ (spanningTreeByLengthVariation (4, {{0, 1}, {1, 2}, {1, 3}, {2, 3}}, tracks, 0, is_tip),
+             (std::vector<int>{-1, 0, 1, 2}));
+  // Without a candidate to the wrist the hand still hangs from the elbow; and an end of the
+  // tree farther from the hand than the elbow (the shoulder, as a contact's leaf bone could
+  // give it) does not take it.
+  EXPECT_EQ (spanningTreeByLengthVariation (4, {{0, 1}, {1, 2}, {1, 3}}, tracks, 0, is_tip), (std::vector<int>{-1, 0, 1, 1}));
+  EXPECT_EQ (spanningTreeByLengthVariation (4, {{0, 1}, {1, 2}, {0, 3}, {1, 3}}, tracks, 0, is_tip),
+             (std::vector<int>{-1, 0, 1, 1}));
+}
+
 TEST (JointTree, GroupsAreBridgedByTheirNearestJointsEvenWhenNoFrameMeasuresBoth)
 {
   // Joints 0-1 and 2-3 are two groups. 4 joins no candidate bone and is measured only in

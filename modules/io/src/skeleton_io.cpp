@@ -115,9 +115,9 @@ private:
 };
 
 std::string
-indexed (const char* name, std::size_t i)
+indexed (const std::string& name, std::size_t i)
 {
-  return std::string (name) + "[" + std::to_string (i) + "]";
+  return name + "[" + std::to_string (i) + "]";
 }
 
 void
@@ -186,6 +186,21 @@ readPositions (const FieldReader& reader, const Json& root, int frame_count, Ske
   }
 }
 
+/** An array of booleans, the JSON \a value of \a field. */
+std::vector<bool>
+readBooleans (const FieldReader& reader, const Json& value, const std::string& field)
+{
+  reader.array (value, field);
+  std::vector<bool> booleans;
+  for (std::size_t i = 0; i < value.size (); ++i)
+  {
+    if (!value[i].is_boolean ())
+      reader.fail (indexed (field, i), std::string ("expected true or false, found ") + typeName (value[i]));
+    booleans.push_back (value[i].get<bool> ());
+  }
+  return booleans;
+}
+
 /** The optional "inferred": one array of booleans per frame, one per joint. */
 void
 readInferred (const FieldReader& reader, const Json& root, Skeleton& skeleton)
@@ -195,18 +210,7 @@ readInferred (const FieldReader& reader, const Json& root, Skeleton& skeleton)
     return;
   reader.array (*inferred, "inferred");
   for (std::size_t f = 0; f < inferred->size (); ++f)
-  {
-    const std::string field = indexed ("inferred", f);
-    const Json& frame = reader.array ((*inferred)[f], field);
-    std::vector<bool> marks;
-    for (std::size_t j = 0; j < frame.size (); ++j)
-    {
-      if (!frame[j].is_boolean ())
-        reader.fail (field + "[" + std::to_string (j) + "]", std::string ("expected true or false, found ") + typeName (frame[j]));
-      marks.push_back (frame[j].get<bool> ());
-    }
-    skeleton.inferred.push_back (std::move (marks));
-  }
+    skeleton.inferred.push_back (readBooleans (reader, (*inferred)[f], indexed ("inferred", f)));
 }
 
 void
@@ -242,16 +246,7 @@ readGroundTruth (const FieldReader& reader, const Json& root, int frame_count, S
     }
   }
   if (const Json* articulated = FieldReader::optional (root, "articulated"))
-  {
-    reader.array (*articulated, "articulated");
-    for (std::size_t j = 0; j < articulated->size (); ++j)
-    {
-      if (!(*articulated)[j].is_boolean ())
-        reader.fail (indexed ("articulated", j),
-                     std::string ("expected true or false, found ") + typeName ((*articulated)[j]));
-      skeleton.articulated.push_back ((*articulated)[j].get<bool> ());
-    }
-  }
+    skeleton.articulated = readBooleans (reader, *articulated, "articulated");
   for (const char* key : {"height", "bbox_diagonal"})
     if (const Json* value = FieldReader::optional (root, key))
     {

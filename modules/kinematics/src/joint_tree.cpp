@@ -152,8 +152,6 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
     edges.push_back ({lengthVariation (tracks, a, b), a, b});
   }
   // Kruskal; ties broken by the joint indices so that the tree does not depend on input order.
-  // The bones between joints that are not tips come first; then each tip takes its steadiest
-  // bone to one of them; last, whatever still joins two parts (a tip with tip candidates only).
   const auto tip = [&is_tip] (int j) { return !is_tip.empty () && is_tip[j]; };
   const auto phase = [&tip] (const Weighted& e) { return tip (e.a) || tip (e.b) ? (tip (e.a) && tip (e.b) ? 2 : 1) : 0; };
   std::sort (edges.begin (), edges.end (), [&phase] (const Weighted& x, const Weighted& y) {
@@ -161,16 +159,42 @@ spanningTreeByLengthVariation (int joint_count, const std::vector<std::pair<int,
   });
   DisjointSets sets (joint_count);
   std::vector<std::vector<int>> adjacent (joint_count);
-  for (const Weighted& edge : edges)
-  {
-    // A tip that already hangs from the tree takes no second bone.
-    const bool hung = phase (edge) == 1 && !adjacent[tip (edge.a) ? edge.a : edge.b].empty ();
-    if (!hung && sets.unite (edge.a, edge.b))
+  const auto link = [&] (const Weighted& edge) {
+    if (sets.unite (edge.a, edge.b))
     {
       adjacent[edge.a].push_back (edge.b);
       adjacent[edge.b].push_back (edge.a);
     }
+  };
+  // The bones between joints that are not tips first.
+  const auto tips_begin = std::find_if (edges.begin (), edges.end (), [&] (const Weighted& e) { return phase (e) > 0; });
+  std::for_each (edges.begin (), tips_begin, link);
+  // Then each tip takes one bone: its steadiest, or, nearer the tip than that one's joint, its
+  // steadiest to a joint that ends the tree of joints so far (a limb's last joint, which only
+  // its tip continues). A joint that is not a tip is where two rigid parts meet; left as an end
+  // of the tree, it would show a wrist with the hand hanging from the elbow beyond it. Nearer,
+  // so that a leaf bone that a contact gave (a hand to the other wrist) is not taken instead.
+  const auto tips_end = std::find_if (tips_begin, edges.end (), [&] (const Weighted& e) { return phase (e) > 1; });
+  const auto tipOf = [&] (const Weighted& e) { return tip (e.a) ? e.a : e.b; };
+  const auto jointOf = [&] (const Weighted& e) { return tip (e.a) ? e.b : e.a; };
+  std::vector<bool> ends_limb (joint_count, false);
+  for (int j = 0; j < joint_count; ++j)
+    ends_limb[j] = !tip (j) && adjacent[j].size () <= 1;
+  std::vector<const Weighted*> steadiest (joint_count, nullptr), taken (joint_count, nullptr);
+  for (auto edge = tips_begin; edge != tips_end; ++edge)
+  {
+    const int t = tipOf (*edge);
+    if (!steadiest[t])
+      steadiest[t] = taken[t] = &*edge;
+    else if (taken[t] == steadiest[t] && !ends_limb[jointOf (*taken[t])] && ends_limb[jointOf (*edge)] &&
+             meanJointDistance (tracks, t, jointOf (*edge)) < meanJointDistance (tracks, t, jointOf (*taken[t])))
+      taken[t] = &*edge;
   }
+  for (auto edge = tips_begin; edge != tips_end; ++edge)
+    if (taken[tipOf (*edge)] == &*edge)
+      link (*edge);
+  // Last, whatever still joins two parts (a tip with tip candidates only).
+  std::for_each (tips_end, edges.end (), link);
   // Orient the tree away from the root.
   std::vector<int> parent (joint_count, -2);
   parent[root] = -1;

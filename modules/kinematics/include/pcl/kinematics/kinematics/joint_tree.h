@@ -64,9 +64,12 @@ bridgeJointGroups (const JointTracks& tracks, const std::vector<bool>& is_tip, s
   * \param[in] root the joint that becomes the root
   * \param[in] is_tip per joint, whether it is the tip of a limb (empty: none is). A tip ends
   *            its limb, as section 6.3.1's leaf bones make it: the tree spans the other joints
-  *            first, then hangs each tip from its steadiest candidate to one of them. Across
-  *            intervals a tip gathers several candidates (during a contact its leaf bone may
-  *            reach the part it touches), and a plain spanning tree could pass through it.
+  *            first, then hangs each tip from its steadiest candidate to one of them, or from a
+  *            joint that ends that tree and lies nearer the tip than that candidate's joint (a
+  *            wrist rather than the elbow, which would leave the wrist an end that no part
+  *            continues). Across intervals a tip gathers several candidates (during a contact
+  *            its leaf bone may reach the part it touches), and a plain spanning tree could
+  *            pass through it.
   * \return parent of every joint in the tree (-1 for the root)
   * \throws KinematicsException when the candidates do not connect every joint, naming one
   *         that is cut off, or an index is out of range.
